@@ -1,0 +1,12 @@
+# Blake-image Stokes boundary-element solver (reference at the Stokes limit).
+file(GLOB CAPS_BEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER CAPS_BEM_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+if(CAPS_BEM_SOURCES)
+  add_library(caps_bem STATIC ${CAPS_BEM_SOURCES})
+  target_include_directories(caps_bem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(caps_bem PUBLIC caps_common)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+  add_executable(bemcapsule main.cpp)
+  target_link_libraries(bemcapsule PRIVATE caps_bem)
+endif()

@@ -1,0 +1,9 @@
+# The shared membrane-mechanics library: every .cpp under common/ belongs to it.
+file(GLOB_RECURSE CAPS_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(caps_common STATIC ${CAPS_COMMON_SOURCES})
+target_include_directories(caps_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                              ${PROJECT_BINARY_DIR}/generated/caps
+                                              ${HDF5_INCLUDE_DIRS})
+target_link_libraries(caps_common PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX GSL::gsl
+                                         tomlplusplus::tomlplusplus ${HDF5_LIBRARIES})
+target_compile_definitions(caps_common PUBLIC ${HDF5_DEFINITIONS})

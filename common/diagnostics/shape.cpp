@@ -1,0 +1,88 @@
+#include "diagnostics/shape.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace caps {
+
+double volume(const Points& x, const std::vector<Triangle>& tri) {
+  double V = 0.0;
+  for (const auto& t : tri) V += x[t[0]].dot(x[t[1]].cross(x[t[2]]));
+  return V / 6.0;
+}
+
+double area(const Points& x, const std::vector<Triangle>& tri) {
+  double A = 0.0;
+  for (const auto& t : tri) A += (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+  return 0.5 * A;
+}
+
+Vec3 centroid(const Points& x, const std::vector<Triangle>& tri) {
+  // Reference point inside-ish (node mean) keeps the tetrahedra well conditioned.
+  Vec3 o = Vec3::Zero();
+  for (const auto& p : x) o += p;
+  o /= static_cast<double>(x.size());
+  double V = 0.0;
+  Vec3 m = Vec3::Zero();
+  for (const auto& t : tri) {
+    const Vec3 a = x[t[0]] - o, b = x[t[1]] - o, c = x[t[2]] - o;
+    const double v = a.dot(b.cross(c)) / 6.0;
+    V += v;
+    m += v * (a + b + c) / 4.0;
+  }
+  return o + m / V;
+}
+
+Mat3 inertia_tensor(const Points& x, const std::vector<Triangle>& tri) {
+  const Vec3 c = centroid(x, tri);
+  // ∫_tet r rᵀ dV = (V/20)(Σ_a v_a v_aᵀ + s sᵀ), s = Σ_a v_a, with one vertex at the origin.
+  Mat3 M = Mat3::Zero();
+  for (const auto& t : tri) {
+    const Vec3 a = x[t[0]] - c, b = x[t[1]] - c, d = x[t[2]] - c;
+    const double v = a.dot(b.cross(d)) / 6.0;
+    const Vec3 s = a + b + d;
+    M += (v / 20.0) * (a * a.transpose() + b * b.transpose() + d * d.transpose() + s * s.transpose());
+  }
+  return M.trace() * Mat3::Identity() - M;
+}
+
+ShapeAxes shape_axes(const Points& x, const std::vector<Triangle>& tri) {
+  const Mat3 I = inertia_tensor(x, tri);
+  const double V = volume(x, tri);
+  Eigen::SelfAdjointEigenSolver<Mat3> es(I);
+  const auto ev = es.eigenvalues();  // ascending: I_L ≤ I_B ≤ I_W
+  const double IL = ev(0), IB = ev(1), IW = ev(2);
+  const double k = 5.0 / (2.0 * V);
+  ShapeAxes s;
+  s.L = std::sqrt(std::max(0.0, k * (IB + IW - IL)));
+  s.B = std::sqrt(std::max(0.0, k * (IL + IW - IB)));
+  s.W = std::sqrt(std::max(0.0, k * (IL + IB - IW)));
+  s.D = (s.L - s.B) / (s.L + s.B);
+  s.axis_L = es.eigenvectors().col(0);
+  double phi = std::atan2(s.axis_L.y(), s.axis_L.x());
+  if (phi <= -std::numbers::pi / 2) phi += std::numbers::pi;
+  if (phi > std::numbers::pi / 2) phi -= std::numbers::pi;
+  s.phi = phi;
+  return s;
+}
+
+Points node_normals(const SurfaceMesh& m, const Points& x) {
+  Points n(x.size(), Vec3::Zero());
+  for (const auto& t : m.tri) {
+    const Vec3 a = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);  // 2 × area × normal
+    for (int k = 0; k < 3; ++k) n[t[k]] += a;
+  }
+  for (auto& v : n) v.normalize();
+  return n;
+}
+
+std::vector<double> node_areas(const SurfaceMesh& m, const Points& x) {
+  std::vector<double> A(x.size(), 0.0);
+  for (const auto& t : m.tri) {
+    const double a = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+    for (int k = 0; k < 3; ++k) A[t[k]] += a / 3.0;
+  }
+  return A;
+}
+
+}  // namespace caps

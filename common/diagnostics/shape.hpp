@@ -1,0 +1,29 @@
+#pragma once
+// Shape diagnostics of a closed triangulated surface (the paper's §4.1): volume, area,
+// centroid, the inertia tensor (4.1), the axes L, B, W (4.2)–(4.4), D = (L − B)/(L + B) and the
+// inclination φ of the longest axis to the flow direction x in the x–y plane.
+// Volume integrals are exact for the polyhedron (sum over tetrahedra with the centroid).
+#include "mesh/surface_mesh.hpp"
+
+namespace caps {
+
+double volume(const Points& x, const std::vector<Triangle>& tri);
+double area(const Points& x, const std::vector<Triangle>& tri);
+Vec3 centroid(const Points& x, const std::vector<Triangle>& tri);  // of the enclosed volume
+
+// Iᵈ = ∫_V (r² I − r r) dV about the centroid, unit density (4.1).
+Mat3 inertia_tensor(const Points& x, const std::vector<Triangle>& tri);
+
+struct ShapeAxes {
+  double L, B, W;   // semi-axes of the equivalent ellipsoid (4.2)–(4.4), L ≥ B ≥ W
+  double D;         // (L − B)/(L + B)
+  double phi;       // radians, angle of the L axis to x in the x–y plane, in (−π/2, π/2]
+  Vec3 axis_L;      // unit vector along L
+};
+ShapeAxes shape_axes(const Points& x, const std::vector<Triangle>& tri);
+
+// Area-weighted nodal normals (unit, outward) and nodal areas (one third of incident triangles).
+Points node_normals(const SurfaceMesh& m, const Points& x);
+std::vector<double> node_areas(const SurfaceMesh& m, const Points& x);
+
+}  // namespace caps
