@@ -85,4 +85,24 @@ std::vector<double> node_areas(const SurfaceMesh& m, const Points& x) {
   return A;
 }
 
+std::vector<double> node_areas_voronoi(const SurfaceMesh& m, const Points& x) {
+  std::vector<double> A(x.size(), 0.0);
+  for (const auto& t : m.tri) {
+    const double area = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = x[t[k]];
+      const Vec3& q = x[t[(k + 1) % 3]];
+      const Vec3& r = x[t[(k + 2) % 3]];
+      const double dp = (q - p).dot(r - p), dq = (p - q).dot(r - q), dr = (p - r).dot(q - r);
+      if (dp < 0) A[t[k]] += area / 2;                 // obtuse at p
+      else if (dq < 0 || dr < 0) A[t[k]] += area / 4;  // obtuse elsewhere
+      else {
+        const double cot_q = dq / (p - q).cross(r - q).norm(), cot_r = dr / (p - r).cross(q - r).norm();
+        A[t[k]] += ((r - p).squaredNorm() * cot_q + (q - p).squaredNorm() * cot_r) / 8.0;
+      }
+    }
+  }
+  return A;
+}
+
 }  // namespace caps

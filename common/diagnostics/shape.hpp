@@ -25,5 +25,8 @@ ShapeAxes shape_axes(const Points& x, const std::vector<Triangle>& tri);
 // Area-weighted nodal normals (unit, outward) and nodal areas (one third of incident triangles).
 Points node_normals(const SurfaceMesh& m, const Points& x);
 std::vector<double> node_areas(const SurfaceMesh& m, const Points& x);
+// Mixed Voronoi areas (Meyer et al. 2003): with them −F_drop/A is the mean-curvature normal
+// pointwise, also at the twelve valence-5 nodes where one-third areas are off by ~15%.
+std::vector<double> node_areas_voronoi(const SurfaceMesh& m, const Points& x);
 
 }  // namespace caps

@@ -1,0 +1,48 @@
+#include "diagnostics/tank_treading.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace caps {
+
+int TankTreadingTracker::pick_marker(const Points& x, const Vec3& centre) {
+  double r = 0.0;
+  for (const auto& p : x) r = std::max(r, (p - centre).norm());
+  const Vec3 top = centre + Vec3(0, r, 0);
+  int best = 0;
+  for (int n = 1; n < static_cast<int>(x.size()); ++n)
+    if ((x[n] - top).squaredNorm() < (x[best] - top).squaredNorm()) best = n;
+  return best;
+}
+
+void TankTreadingTracker::sample(double t, const Points& x, const Vec3& centre) {
+  const Vec3 d = x[marker_] - centre;
+  const double raw = std::atan2(d.y(), d.x());
+  if (!started_) {
+    started_ = true;
+    theta0_ = theta_ = raw;
+    t_prev_ = t_last_rev_ = t;
+    return;
+  }
+  // Unwrap: the change between samples is taken in (−π, π].
+  double dtheta = raw - std::remainder(theta_, 2 * std::numbers::pi);
+  dtheta = std::remainder(dtheta, 2 * std::numbers::pi);
+  const double theta_new = theta_ + dtheta;
+  // A revolution completes when the clockwise angle travelled passes the next multiple of 2π.
+  const double target = theta0_ - 2 * std::numbers::pi * (turns_ + 1);
+  if (theta_new <= target && theta_ > target) {
+    const double s = (theta_ - target) / (theta_ - theta_new);
+    const double t_rev = t_prev_ + s * (t - t_prev_);
+    periods_.push_back(t_rev - t_last_rev_);
+    t_last_rev_ = t_rev;
+    ++turns_;
+  }
+  theta_ = theta_new;
+  t_prev_ = t;
+}
+
+double TankTreadingTracker::revolutions() const {
+  return (theta0_ - theta_) / (2 * std::numbers::pi);
+}
+
+}  // namespace caps

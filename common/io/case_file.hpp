@@ -1,0 +1,85 @@
+#pragma once
+// The case file (TOML) shared by both solvers. Every key is optional and takes the default
+// below; unknown tables/keys, wrong types and impossible values throw CaseError with a one-line
+// message "SOURCE: table.key: reason". Units follow the physics notes (a = γ̇ = μ_m = 1).
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace caps {
+
+class CaseError : public std::runtime_error {
+ public:
+  explicit CaseError(const std::string& what);  // newlines are folded so what() is one line
+};
+
+// Solvers exit with this status on a CaseError.
+inline int case_error_exit_code() { return 2; }
+
+struct ParticleParams {
+  std::string type = "capsule";      // "capsule" | "drop"
+  std::string law = "neo-hookean";   // "neo-hookean" | "skalak" | "evans-skalak" (capsules)
+  double C = 1.0;                    // Skalak area parameter, >= 0
+  double A = 3.0;                    // Evans–Skalak area parameter, > 0
+  double capillary = 0.6;            // ε (capsule) or Ca (drop), > 0
+  double viscosity_ratio = 1.0;      // λ, > 0
+  int mesh_level = 5;                // icosahedral subdivision level, 0..kMaxMeshLevel
+  double radius = 1.0;               // a, > 0
+  double h0 = 1.2;                   // initial centre height above the wall y = 0
+  double x0 = 0.0, z0 = 0.0;         // initial centre x and z
+};
+
+struct FlowParams {
+  bool wall = true;          // false: unbounded shear
+  double shear_rate = 1.0;   // γ̇, > 0
+  double reynolds = 0.05;    // front tracking only, >= 0
+};
+
+struct FrontTrackParams {
+  std::array<double, 3> domain{10.0, 10.0, 5.0};  // box lengths, > 0
+  std::array<int, 3> cells{96, 96, 48};           // grid cells, > 0
+  double dt = 0.0;                                // 0: automatic
+  double cfl = 0.3, safety = 0.5;                 // > 0
+};
+
+struct BemParams {
+  std::string mode = "transient";             // "transient" | "quasi-steady"
+  std::vector<double> heights{1.5, 2.0, 3.0};  // quasi-steady centre heights
+  double dt = 0.0;                            // 0: automatic
+  double tolerance = 1e-3;                    // quasi-steady convergence tolerance, > 0
+};
+
+struct RunParams {
+  double t_end = 50.0;             // > 0
+  double output_interval = 0.05;   // diagnostics sampling interval, > 0
+  double snapshot_interval = 1.0;  // 0: no snapshots
+  int threads = 0;                 // 0: all cores
+};
+
+struct Case {
+  ParticleParams particle;
+  FlowParams flow;
+  FrontTrackParams fronttrack;
+  BemParams bem;
+  RunParams run;
+
+  bool is_drop() const { return particle.type == "drop"; }
+  bool quasi_steady() const { return bem.mode == "quasi-steady"; }
+};
+
+// Each override is "table.key=value", value in TOML syntax (a bare word is taken as a string).
+// Overrides are applied before validation and validated exactly like file entries.
+Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+Case parse_case(std::string_view toml_text, const std::string& source_name,
+                const std::vector<std::string>& overrides = {});
+
+// Every parameter as ("table.key", text), in case-file order; numbers round-trip exactly.
+std::vector<std::pair<std::string, std::string>> case_attributes(const Case& c);
+
+// A complete case file; parse_case(to_toml(c), ...) reproduces c exactly.
+std::string to_toml(const Case& c);
+
+}  // namespace caps
