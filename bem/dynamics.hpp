@@ -1,0 +1,46 @@
+#pragma once
+// What moves the membrane nodes in the boundary-element solver: X ─► F (common/) ─► u (single
+// layer, bem/) ─► node velocity w (u for a capsule's material points; for a drop the normal
+// part of u plus the tangential mesh relaxation of common/mesh/mesh_upkeep.hpp).
+#include <memory>
+
+#include "io/case_file.hpp"
+#include "membrane/interface_force.hpp"
+#include "single_layer.hpp"
+
+namespace caps::bem {
+
+struct Evaluation {
+  Points x;  // positions the evaluation was made at
+  Points F;  // nodal forces on the fluid
+  Points u;  // fluid velocity at the nodes
+  Points w;  // node velocity
+};
+
+class Dynamics {
+ public:
+  explicit Dynamics(const Case& c);
+  const SurfaceMesh& mesh() const { return mesh_; }
+  const Case& case_params() const { return case_; }
+  // hold_height: remove the centroid's wall-normal velocity from w (quasi-steady mode).
+  void evaluate(const Points& x, Evaluation& e, bool hold_height = false) const;
+  double min_edge() const { return min_edge_; }
+  double mean_edge() const { return mean_edge_; }
+
+ private:
+  Case case_;
+  SurfaceMesh mesh_;  // reference (undeformed) configuration and connectivity
+  std::unique_ptr<InterfaceForce> force_;
+  SingleLayer single_layer_;
+  double min_edge_, mean_edge_;
+};
+
+// Second-order Heun (explicit trapezoidal) step; e returns the evaluation at the old x.
+void heun_step(const Dynamics& d, Points& x, double dt, Evaluation& e, bool hold_height);
+
+// Automatic step: the membrane's explicit limit dt ∝ μ ℓ_min / G_s (= ε ℓ_min/γ̇ in code units),
+// measured in tests/bem (stability_coefficient), and at most 0.02/γ̇ for the shear itself.
+double automatic_dt(const Case& c, double min_edge);
+inline constexpr double kStabilityCoefficient = 1.0;
+
+}  // namespace caps::bem

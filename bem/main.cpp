@@ -1,0 +1,66 @@
+// bemcapsule: the boundary-element reference solver (Stokes limit, λ = 1).
+#include <omp.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "io/case_file.hpp"
+#include "io/cli.hpp"
+#include "run.hpp"
+
+namespace {
+
+const char* kHelp = R"(usage: bemcapsule run CASE.toml [options]
+
+Boundary-element solver for a capsule or drop in simple shear u = (γ̇y, 0, 0) above a
+plane wall at y = 0 (Blake image kernel) or unbounded ([flow] wall = false), at λ = 1.
+
+options:
+  --out DIR          output folder (default: out); writes DIR/diagnostics.h5 and,
+                     in transient mode, DIR/snapshots.{h5,xdmf} (open the .xdmf in ParaView)
+  --set TABLE.KEY=V  override a case-file entry, validated like the file (repeatable),
+                     e.g. --set particle.capillary=0.3 --set bem.mode=quasi-steady
+  --threads N        OpenMP threads (default: [run] threads, 0 = all cores)
+  --quiet            no progress line
+  --help             this text
+
+modes ([bem] mode):
+  transient      the particle moves freely from h0 until [run] t_end
+  quasi-steady   for each of [bem] heights the centre height is held fixed until D, φ,
+                 V_lat and V_slip are steady to [bem] tolerance; one row per height in
+                 /quasi_steady, and each height's history in DIR/h_<h>/diagnostics.h5
+
+exit status: 0 success, 2 bad input (case file or command line), 3 the run failed
+(instability, a node at the wall), 1 anything else.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const caps::CommandLine cl = caps::parse_command_line(argc, argv, false);
+    if (cl.command == "help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    const caps::Case c = caps::load_case(cl.case_path, cl.overrides);
+    if (c.particle.viscosity_ratio != 1.0)
+      throw caps::CaseError(cl.case_path + ": particle.viscosity_ratio: bemcapsule supports only 1 "
+                            "(the λ ≠ 1 double layer is not implemented yet)");
+    const int threads = cl.threads > 0 ? cl.threads : c.run.threads;
+    if (threads > 0) omp_set_num_threads(threads);
+    const caps::bem::RunOptions o{cl.out_dir, cl.quiet};
+    if (c.quasi_steady()) caps::bem::run_quasi_steady(c, o);
+    else caps::bem::run_transient(c, o);
+    return 0;
+  } catch (const caps::CaseError& e) {
+    std::fprintf(stderr, "bemcapsule: error: %s\n", e.what());
+    return caps::case_error_exit_code();
+  } catch (const caps::bem::SolverError& e) {
+    std::fprintf(stderr, "\nbemcapsule: run failed: %s (output written so far is valid)\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "\nbemcapsule: error: %s\n", e.what());
+    return 1;
+  }
+}

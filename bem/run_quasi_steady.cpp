@@ -1,0 +1,113 @@
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <omp.h>
+
+#include "diagnostics/sample.hpp"
+#include "diagnostics/shape.hpp"
+#include "diagnostics/tank_treading.hpp"
+#include "dynamics.hpp"
+#include "io/diagnostics_h5.hpp"
+#include "run.hpp"
+#include "state_check.hpp"
+
+namespace caps::bem {
+
+namespace {
+
+// Steadiness window: the four monitored quantities must change by less than the tolerance
+// over this time (in 1/γ̇), relative to the scales below (absolute floors for small values).
+constexpr double kWindow = 2.0;
+constexpr double kScaleD = 0.01, kScalePhi = 0.01, kScaleV = 1e-3;
+
+struct Monitor {
+  double t, D, phi, v_lat, v_slip;
+};
+
+bool steady(const std::deque<Monitor>& h, double tol) {
+  if (h.size() < 2 || h.back().t - h.front().t < kWindow - 1e-9) return false;
+  const Monitor &a = h.front(), &b = h.back();
+  auto ok = [&](double p, double q, double floor) {
+    return std::abs(p - q) <= tol * std::max({std::abs(p), std::abs(q), floor});
+  };
+  return ok(a.D, b.D, kScaleD) && ok(a.phi, b.phi, kScalePhi) && ok(a.v_lat, b.v_lat, kScaleV) &&
+         ok(a.v_slip, b.v_slip, kScaleV);
+}
+
+// Lock for the serial HDF5 library: heights run on several threads.
+template <class F>
+void hdf5_locked(F&& f) {
+#pragma omp critical(caps_hdf5)
+  f();
+}
+
+QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::path& dir, bool quiet) {
+  Case c = base;
+  c.particle.h0 = h;
+  const Dynamics d(c);
+  Points x = d.mesh().x;
+  const double dt_req = c.bem.dt > 0 ? c.bem.dt : automatic_dt(c, d.min_edge());
+  const long per_sample = std::max(1L, static_cast<long>(std::ceil(c.run.output_interval / dt_req - 1e-9)));
+  const double dt = c.run.output_interval / per_sample;
+  const long steps = static_cast<long>(std::llround(c.run.t_end / dt));
+  std::unique_ptr<DiagnosticsWriter> out;
+  hdf5_locked([&] { out = std::make_unique<DiagnosticsWriter>(dir, c, "bemcapsule quasi-steady"); });
+  TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));
+  std::deque<Monitor> hist;
+  QuasiSteadyRow row;
+  row.tank_treading_period = NAN;
+  Evaluation e;
+  for (long k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    if (k == steps) d.evaluate(x, e, true);
+    else heun_step(d, x, dt, e, true);  // e: the evaluation at time t, before the step
+    check_state(c, d, e, t);
+    if (k % per_sample != 0) continue;
+    const DiagnosticsSample s = make_sample(t, d.mesh(), e.x, e.F, e.u, c.particle.viscosity_ratio,
+                                            c.flow.shear_rate);
+    hdf5_locked([&] { out->append(s); });
+    if (!c.is_drop()) tt.sample(t, e.x, Vec3(s.xc, s.yc, s.zc));
+    row.h = s.yc, row.v_lat = s.vy, row.v_slip = s.v_slip, row.D = s.D, row.phi = s.phi;
+    row.S_mem = s.S_mem;
+    hist.push_back({t, s.D, s.phi, s.vy, s.v_slip});
+    while (hist.size() > 2 && hist[1].t <= t - kWindow + 1e-9) hist.pop_front();
+    if (steady(hist, c.bem.tolerance)) {
+      row.converged = true;
+      break;
+    }
+  }
+  // The tank-treading period needs at least one full turn; the last one is the most steady.
+  if (!tt.periods().empty()) row.tank_treading_period = tt.periods().back();
+  if (!quiet)
+    std::fprintf(stderr, "h = %.3f: %s at t = %.2f, D = %.4f, V_lat = %.5f, V_slip = %.5f\n", h,
+                 row.converged ? "steady" : "NOT steady", hist.empty() ? 0.0 : hist.back().t, row.D,
+                 row.v_lat, row.v_slip);
+  return row;
+}
+
+}  // namespace
+
+void run_quasi_steady(const Case& c, const RunOptions& o) {
+  const auto& hs = c.bem.heights;
+  std::vector<QuasiSteadyRow> rows(hs.size());
+  std::vector<std::string> errors(hs.size());
+  std::filesystem::create_directories(o.out_dir);
+  // One height per thread (the inner loops then run serially); a single height uses all threads.
+  const int nthreads = std::min<int>(omp_get_max_threads(), static_cast<int>(hs.size()));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads) if (hs.size() > 1)
+  for (std::size_t i = 0; i < hs.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "h_%.4g", hs[i]);
+    try {
+      rows[i] = one_height(c, hs[i], o.out_dir / name, o.quiet);
+    } catch (const std::exception& ex) {
+      errors[i] = ex.what();
+    }
+  }
+  DiagnosticsWriter out(o.out_dir, c, "bemcapsule quasi-steady");
+  out.write_quasi_steady(rows);
+  for (std::size_t i = 0; i < hs.size(); ++i)
+    if (!errors[i].empty()) throw SolverError("height " + std::to_string(hs[i]) + ": " + errors[i]);
+}
+
+}  // namespace caps::bem

@@ -1,0 +1,62 @@
+#include <cmath>
+#include <cstdio>
+
+#include "diagnostics/sample.hpp"
+#include "diagnostics/shape.hpp"
+#include "diagnostics/tank_treading.hpp"
+#include "dynamics.hpp"
+#include "io/diagnostics_h5.hpp"
+#include "io/progress.hpp"
+#include "io/xdmf_snapshots.hpp"
+#include "run.hpp"
+#include "state_check.hpp"
+
+namespace caps::bem {
+
+void run_transient(const Case& c, const RunOptions& o) {
+  const Dynamics d(c);
+  Points x = d.mesh().x;
+  const double dt_req = c.bem.dt > 0 ? c.bem.dt : automatic_dt(c, d.min_edge());
+  // Whole steps per output interval, so samples fall exactly on k × output_interval.
+  const long per_sample = std::max(1L, static_cast<long>(std::ceil(c.run.output_interval / dt_req - 1e-9)));
+  const double dt = c.run.output_interval / per_sample;
+  const long steps = static_cast<long>(std::llround(c.run.t_end / dt));
+  const long per_snapshot = c.run.snapshot_interval > 0
+                                ? std::max(1L, std::lround(c.run.snapshot_interval / dt)) : 0;
+  if (!o.quiet)
+    std::fprintf(stderr, "bemcapsule: %d nodes, dt = %.4g (%s), %ld steps\n", d.mesh().num_nodes(),
+                 dt, c.bem.dt > 0 ? "case file" : "automatic", steps);
+
+  DiagnosticsWriter out(o.out_dir, c, "bemcapsule");
+  out.add_extra_scalar("tank_treading_revolutions");
+  std::unique_ptr<SnapshotWriter> snaps;
+  if (per_snapshot > 0) snaps = std::make_unique<SnapshotWriter>(o.out_dir);
+  TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));
+  Progress progress(0.0, c.run.t_end, o.quiet);
+  Evaluation e;
+  for (long k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    if (k == steps) d.evaluate(x, e);  // the final state needs its own evaluation
+    else heun_step(d, x, dt, e, false);
+    // e now holds F, u at time t (before the step); x has advanced to t + dt.
+    const Points& xt = (k == steps) ? x : e.x;
+    check_state(c, d, e, t);
+    if (k % per_sample == 0) {
+      DiagnosticsSample s = make_sample(t, d.mesh(), xt, e.F, e.u, c.particle.viscosity_ratio,
+                                        c.flow.shear_rate);
+      if (!c.is_drop()) tt.sample(t, xt, Vec3(s.xc, s.yc, s.zc));
+      s.extras["tank_treading_revolutions"] = c.is_drop() ? NAN : tt.revolutions();
+      out.append(s);
+    }
+    if (snaps && k % per_snapshot == 0) snaps->write(t, xt, d.mesh().tri);
+    progress.update(t, k);
+  }
+  progress.finish();
+  if (!o.quiet && !tt.periods().empty()) {
+    std::fprintf(stderr, "tank-treading periods:");
+    for (double T : tt.periods()) std::fprintf(stderr, " %.3f", T);
+    std::fprintf(stderr, "\n");
+  }
+}
+
+}  // namespace caps::bem

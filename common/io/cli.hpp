@@ -1,0 +1,21 @@
+#pragma once
+// Command line shared by both solvers:  PROGRAM run CASE.toml [--out DIR] [--set t.k=v]...
+// [--resume] [--threads N] [--quiet]. Bad usage throws CaseError (exit code 2).
+#include <string>
+#include <vector>
+
+namespace caps {
+
+struct CommandLine {
+  std::string command;   // "run" or "help"
+  std::string case_path;
+  std::string out_dir = "out";
+  std::vector<std::string> overrides;
+  bool resume = false;
+  bool quiet = false;
+  int threads = -1;      // -1: from the case file ([run] threads)
+};
+
+CommandLine parse_command_line(int argc, char** argv, bool allow_resume);
+
+}  // namespace caps
