@@ -50,15 +50,22 @@ ShapeAxes shape_axes(const Points& x, const std::vector<Triangle>& tri) {
   const Mat3 I = inertia_tensor(x, tri);
   const double V = volume(x, tri);
   Eigen::SelfAdjointEigenSolver<Mat3> es(I);
-  const auto ev = es.eigenvalues();  // ascending: I_L ≤ I_B ≤ I_W
-  const double IL = ev(0), IB = ev(1), IW = ev(2);
-  const double k = 5.0 / (2.0 * V);
+  const auto ev = es.eigenvalues();
+  const double k = 5.0 / (2.0 * V), tr = ev.sum();
+  // (4.2)–(4.4): the semi-axis along eigenvector m is √(k (tr − 2 I_m)).
+  double axis[3];
+  for (int m = 0; m < 3; ++m) axis[m] = std::sqrt(std::max(0.0, k * (tr - 2.0 * ev(m))));
+  int w = 0;
+  for (int m = 1; m < 3; ++m)
+    if (std::abs(es.eigenvectors()(2, m)) > std::abs(es.eigenvectors()(2, w))) w = m;
+  int l = (w + 1) % 3, b = (w + 2) % 3;
+  if (axis[b] > axis[l]) std::swap(l, b);
   ShapeAxes s;
-  s.L = std::sqrt(std::max(0.0, k * (IB + IW - IL)));
-  s.B = std::sqrt(std::max(0.0, k * (IL + IW - IB)));
-  s.W = std::sqrt(std::max(0.0, k * (IL + IB - IW)));
+  s.L = axis[l];
+  s.B = axis[b];
+  s.W = axis[w];
   s.D = (s.L - s.B) / (s.L + s.B);
-  s.axis_L = es.eigenvectors().col(0);
+  s.axis_L = es.eigenvectors().col(l);
   double phi = std::atan2(s.axis_L.y(), s.axis_L.x());
   if (phi <= -std::numbers::pi / 2) phi += std::numbers::pi;
   if (phi > std::numbers::pi / 2) phi -= std::numbers::pi;

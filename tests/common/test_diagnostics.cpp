@@ -30,7 +30,7 @@ TEST(Shape, EllipsoidAxesDeformationAndInclination) {
     const SurfaceMesh m = icosphere(level);
     const Points y = ellipsoid(m.x, a, b, c, phi, Vec3(2, 1.5, -1));
     const ShapeAxes s = shape_axes(y, m.tri);
-    const double err = std::max({std::abs(s.L - a), std::abs(s.B - c), std::abs(s.W - b)});
+    const double err = std::max({std::abs(s.L - a), std::abs(s.B - b), std::abs(s.W - c)});
     EXPECT_LT(err, prev) << "level " << level;
     prev = err;
     EXPECT_NEAR(s.phi, phi, 1e-10) << "symmetry fixes the axis direction exactly";
@@ -38,11 +38,25 @@ TEST(Shape, EllipsoidAxesDeformationAndInclination) {
     EXPECT_NEAR(centroid(y, m.tri).y(), 1.5, 1e-12);
   }
   EXPECT_LT(prev, 2e-4);  // level 6: inscribed-polyhedron error ~ edge² ≈ 1e-3 × axis
-  // D uses L and the second-largest axis B; here c = 0.9 > b = 0.8, so B = c.
+  // D uses the two shear-plane axes even though the z axis (c = 0.9) lies between them.
   const SurfaceMesh m = icosphere(6);
   const ShapeAxes s = shape_axes(ellipsoid(m.x, a, b, c, phi, Vec3::Zero()), m.tri);
-  EXPECT_NEAR(s.D, (a - c) / (a + c), 2e-4);
-  EXPECT_GT(std::abs(s.D - D_exact), 0.05);  // the x–y section alone would mislead
+  EXPECT_NEAR(s.D, D_exact, 2e-4);
+}
+
+TEST(Shape, SimpleShearOfSphereGivesHalfTheShear) {
+  // x → x + s y maps the sphere to an ellipsoid with shear-plane semi-axes the singular values
+  // of F = [[1, s], [0, 1]]: L, B = √(1 + s²/2 ± s√(1 + s²/4)), tan 2φ = 2/s; D ≈ s/2.
+  const SurfaceMesh m = icosphere(5);
+  for (double s : {0.01, 0.1, 0.5}) {
+    Points y = m.x;
+    for (auto& p : y) p.x() += s * p.y();
+    const ShapeAxes ax = shape_axes(y, m.tri);
+    const double r = s * std::sqrt(1 + s * s / 4), L = std::sqrt(1 + s * s / 2 + r),
+                 B = std::sqrt(1 + s * s / 2 - r);
+    EXPECT_NEAR(ax.D, (L - B) / (L + B), 1e-3 * s);  // polyhedral error ~ 6e-4 relative
+    EXPECT_NEAR(ax.phi, 0.5 * std::atan(2 / s), 1e-3);
+  }
 }
 
 TEST(Shape, NegativeInclinationAndVolume) {

@@ -1,0 +1,37 @@
+#pragma once
+// Reads back a diagnostics.h5 written by DiagnosticsWriter (layout in diagnostics_h5.hpp), also
+// while the run is still writing it. Every failure is a std::runtime_error with a one-line
+// message "FILE: reason".
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "types.hpp"
+
+namespace caps {
+
+// /quasi_steady, one entry per row in every column.
+struct QuasiSteadyTable {
+  std::vector<double> h, v_lat, v_slip, D, phi, tank_treading_period;
+  std::vector<double> converged;  // 1 or 0
+  std::vector<Mat3> S_mem;
+  std::size_t size() const { return h.size(); }
+};
+
+struct DiagnosticsSeries {
+  // Every 1-D numeric dataset of /diagnostics ("t", "xc", ..., extras), all the same length.
+  std::map<std::string, std::vector<double>> series;
+  std::vector<Mat3> S_mem, S_vrat;
+  std::map<std::string, std::string> attributes;  // root attributes; numbers as text
+  std::optional<QuasiSteadyTable> quasi_steady;
+
+  std::size_t samples() const;  // length of "t"
+  // The named series; throws std::runtime_error when absent.
+  const std::vector<double>& at(const std::string& name) const;
+};
+
+DiagnosticsSeries read_diagnostics(const std::filesystem::path& file);
+
+}  // namespace caps
