@@ -35,8 +35,7 @@ void Dynamics::evaluate(const Points& x, Evaluation& e, bool hold_height) const 
   force_->forces(x, e.F);
   single_layer_.velocity(x, e.F, e.u);
   if (case_.is_drop()) {
-    // Relaxation rate: a few times γ̇, well inside the explicit step's stability limit.
-    drop_mesh_velocity(mesh_, x, e.u, 2.0 * case_.flow.shear_rate, e.w);
+    drop_mesh_velocity(mesh_, x, e.u, kDropMeshRelaxation * case_.flow.shear_rate, e.w);
   } else {
     e.w = e.u;
   }

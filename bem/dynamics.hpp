@@ -43,4 +43,8 @@ void heun_step(const Dynamics& d, Points& x, double dt, Evaluation& e, bool hold
 double automatic_dt(const Case& c, double min_edge);
 inline constexpr double kStabilityCoefficient = 1.0;
 
+// Tangential mesh relaxation rate of drops, in units of γ̇ (common/mesh/mesh_upkeep.hpp).
+// D of a Ca = 0.1 drop changed by < 1% between rates 0, 1, 2 and 5 (level 3, t = 6).
+inline constexpr double kDropMeshRelaxation = 2.0;
+
 }  // namespace caps::bem

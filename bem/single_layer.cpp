@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "diagnostics/shape.hpp"
 #include "kernel_apply.hpp"
 #include "singular_quadrature.hpp"
 
@@ -39,8 +40,12 @@ void SingleLayer::disturbance(const Points& x, const Points& F, Points& u) const
     px[n] = x[n].x(), py[n] = x[n].y(), pz[n] = x[n].z();
     Qx[n] = F[n].x(), Qy[n] = F[n].y(), Qz[n] = F[n].z();  // q_n A_n
     Nx[n] = N[n].x(), Ny[n] = N[n].y(), Nz[n] = N[n].z();
-    q[n] = F[n] / A[n];
   }
+  // Densities at the nodes from mixed Voronoi areas: with them −F/A is pointwise consistent
+  // (one-third areas are ~15% off at the valence-5 nodes). They enter only the singular patch
+  // and the subtraction constant; the vertex rule uses the nodal forces F themselves.
+  const std::vector<double> Av = node_areas_voronoi(x, tri_);
+  for (int n = 0; n < nn; ++n) q[n] = F[n] / Av[n];
   const auto& rule = duffy_rule(opt_.duffy_order);
   const bool wall = opt_.wall;
   u.resize(nn);

@@ -93,8 +93,12 @@ std::vector<double> node_areas(const SurfaceMesh& m, const Points& x) {
 }
 
 std::vector<double> node_areas_voronoi(const SurfaceMesh& m, const Points& x) {
+  return node_areas_voronoi(x, m.tri);
+}
+
+std::vector<double> node_areas_voronoi(const Points& x, const std::vector<Triangle>& tri) {
   std::vector<double> A(x.size(), 0.0);
-  for (const auto& t : m.tri) {
+  for (const auto& t : tri) {
     const double area = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
     for (int k = 0; k < 3; ++k) {
       const Vec3& p = x[t[k]];

@@ -31,5 +31,6 @@ std::vector<double> node_areas(const SurfaceMesh& m, const Points& x);
 // Mixed Voronoi areas (Meyer et al. 2003): with them −F_drop/A is the mean-curvature normal
 // pointwise, also at the twelve valence-5 nodes where one-third areas are off by ~15%.
 std::vector<double> node_areas_voronoi(const SurfaceMesh& m, const Points& x);
+std::vector<double> node_areas_voronoi(const Points& x, const std::vector<Triangle>& tri);
 
 }  // namespace caps

@@ -15,7 +15,7 @@ void drop_mesh_velocity(const SurfaceMesh& mesh, const Points& x, const Points& 
     for (int j : mesh.neighbours(i)) mean += x[j];
     mean /= static_cast<double>(mesh.neighbours(i).size());
     const Vec3 d = rate * (mean - x[i]);
-    w[i] = u[i].dot(n[i]) * n[i] + d - d.dot(n[i]) * n[i];
+    w[i] = u[i] + d - d.dot(n[i]) * n[i];
   }
 }
 

@@ -1,11 +1,11 @@
 #pragma once
-// Mesh upkeep for drops. A drop's shape evolves with the normal fluid velocity alone; moving
-// its nodes with the full (tank-treading) fluid velocity crowds them at the tips and ruins the
-// mesh within a few shear times. The nodes therefore move with
-//   w = (u·n) n + (I − n n) k (x̄ − x),
-// the normal fluid velocity plus a tangential Laplacian relaxation toward the mean x̄ of the
-// one-ring at rate k (units 1/time). The tangential part changes only the parametrisation,
-// not the surface, to second order; tests compare shapes with and without it.
+// Mesh upkeep for drops. A drop's interface has no shear resistance, so its nodes, moved as
+// material points, drift apart along the surface flow. The nodes move with
+//   w = u + (I − n n) k (x̄ − x),
+// the fluid velocity plus a tangential Laplacian relaxation toward the mean x̄ of the one-ring
+// at rate k (units 1/time). The added part is tangential: it changes the parametrisation, not
+// the surface (to second order in the mesh size). Moving with the normal velocity alone
+// (w = (u·n) n + tangential relaxation) was tried and goes unstable within two shear times.
 #include "mesh/surface_mesh.hpp"
 
 namespace caps {
