@@ -6,14 +6,16 @@
 namespace caps {
 
 Vec3 centroid_velocity(const Points& x, const std::vector<Triangle>& tri, const Points& u) {
-  // ∫ x (u·n) dA on flat triangles with linear x and u: the edge-midpoint rule is exact for
-  // the quadratic integrand.
+  // d x_c/dt = (1/V) ∫ (x − x_c)(u·n) dA is the exact rate of the polyhedral centroid for
+  // piecewise-linear node velocities (also when discretisation lets V drift); the edge-midpoint
+  // rule integrates the quadratic integrand exactly.
+  const Vec3 c = centroid(x, tri);
   Vec3 m = Vec3::Zero();
   for (const auto& t : tri) {
     const Vec3 nA = 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      m += (0.5 * (x[a] + x[b])) * (0.5 * (u[a] + u[b])).dot(nA) / 3.0;
+      m += (0.5 * (x[a] + x[b]) - c) * (0.5 * (u[a] + u[b])).dot(nA) / 3.0;
     }
   }
   return m / volume(x, tri);
