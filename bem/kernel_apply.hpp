@@ -18,6 +18,22 @@ inline void stokeslet_apply(double rx, double ry, double rz, double qx, double q
   uz += qz * ir + rz * rq;
 }
 
+// S(r)·q and S(r)·m for two vectors with one square root and one division (the single layer
+// applies the Stokeslet to the load and to the subtraction normal at the same pair).
+inline void stokeslet_apply2(double rx, double ry, double rz, double qx, double qy, double qz,
+                             double mx, double my, double mz, double& ux, double& uy, double& uz,
+                             double& vx, double& vy, double& vz) {
+  const double r2 = rx * rx + ry * ry + rz * rz;
+  const double ir = 1.0 / std::sqrt(r2), ir3 = ir * ir * ir;
+  const double rq = (rx * qx + ry * qy + rz * qz) * ir3, rm = (rx * mx + ry * my + rz * mz) * ir3;
+  ux += qx * ir + rx * rq;
+  uy += qy * ir + ry * rq;
+  uz += qz * ir + rz * rq;
+  vx += mx * ir + rx * rm;
+  vy += my * ir + ry * rm;
+  vz += mz * ir + rz * rm;
+}
+
 // Blake's image system (wall y = 0) for a pole at y = (y₁, h, y₃), field x: G − S(x − y).
 //   −S(X)·q + 2h [ −x₂ D(X)·q̃ + (ê₂ (X·q̃) − X q̃₂)/R³ ],  X = x − (y₁, −h, y₃),
 // with q̃ = (q₁, −q₂, q₃) (the ε_j of the notes) and D(X)·v = v/R³ − 3X (X·v)/R⁵.

@@ -62,8 +62,7 @@ void SingleLayer::disturbance(const Points& x, const Points& F, Points& u) const
 #pragma omp simd reduction(+ : ux, uy, uz, sx, sy, sz)
       for (int n = n0; n < n1; ++n) {
         const double rx = x1 - px[n], ry = x2 - py[n], rz = x3 - pz[n];
-        stokeslet_apply(rx, ry, rz, Qx[n], Qy[n], Qz[n], ux, uy, uz);
-        stokeslet_apply(rx, ry, rz, Nx[n], Ny[n], Nz[n], sx, sy, sz);
+        stokeslet_apply2(rx, ry, rz, Qx[n], Qy[n], Qz[n], Nx[n], Ny[n], Nz[n], ux, uy, uz, sx, sy, sz);
       }
     };
     free_range(0, i);

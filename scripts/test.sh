@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build (Release) and run the whole test suite with ctest. Used by CI and README.
-# With --sanitize it builds a second tree with AddressSanitizer + UBSan and runs it too.
+# With --sanitize it builds a second tree with AddressSanitizer + UBSan and runs the unit tests
+# there too (the BemPhysics solver runs are skipped: they are 3-5x slower under the sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,5 +13,5 @@ if [ "${1:-}" = "--sanitize" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAPS_SANITIZE=ON >/dev/null
   cmake --build build-asan -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'BemPhysics'
 fi
