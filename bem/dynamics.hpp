@@ -1,7 +1,7 @@
 #pragma once
 // What moves the membrane nodes in the boundary-element solver: X ─► F (common/) ─► u (single
-// layer, bem/) ─► node velocity w (u for a capsule's material points; for a drop the normal
-// part of u plus the tangential mesh relaxation of common/mesh/mesh_upkeep.hpp).
+// layer, bem/) ─► node velocity w (u for a capsule's material points; for a drop u plus the
+// tangential mesh relaxation of common/mesh/mesh_upkeep.hpp).
 #include <memory>
 
 #include "io/case_file.hpp"
@@ -38,8 +38,8 @@ class Dynamics {
 // Second-order Heun (explicit trapezoidal) step; e returns the evaluation at the old x.
 void heun_step(const Dynamics& d, Points& x, double dt, Evaluation& e, bool hold_height);
 
-// Automatic step: the membrane's explicit limit dt ∝ μ ℓ_min / G_s (= ε ℓ_min/γ̇ in code units),
-// measured in tests/bem (stability_coefficient), and at most 0.02/γ̇ for the shear itself.
+// Automatic step: the membrane's explicit limit dt ∝ μ ℓ_min / G_s (= ε ℓ_min/γ̇ in code units,
+// σ_s for drops), times kStabilityCoefficient, and at most 0.02/γ̇ for the shear itself.
 double automatic_dt(const Case& c, double min_edge);
 inline constexpr double kStabilityCoefficient = 1.0;
 

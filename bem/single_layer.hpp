@@ -1,10 +1,12 @@
 #pragma once
 // The λ = 1 boundary-integral velocity (4.8):
 //   u(x₀) = u∞(x₀) + (1/(8πμ)) ∫ G(x₀, y) · q(y) dA(y),   q = −f = F_node / A_node,
-// with q linear on each flat triangle (nodal values from the nodal forces and one-third areas,
-// so Σ q A = Σ F exactly). Quadrature:
-//   • free-space part, triangles adjacent to x₀: Duffy rule (singular_quadrature.hpp);
-//   • free-space part, all other triangles: the vertex rule, i.e. the nodal sum Σ S(x₀ − y_n) q_n A_n;
+// with q linear on each flat triangle. Quadrature:
+//   • free-space part, all triangles not adjacent to x₀: the vertex rule, i.e. the nodal sum
+//     Σ S(x₀ − y_n) F_n of the nodal forces themselves;
+//   • free-space part, triangles adjacent to x₀: Duffy rule (singular_quadrature.hpp) on q
+//     linear between nodal densities F_n / A_n (mixed Voronoi areas A_n);
+//   • singularity subtraction of the uniform normal load (∫ S·n dA = 0, see the .cpp);
 //   • Blake image part (wall = true): the vertex rule everywhere; it is smooth while the
 //     surface stays above the wall.
 // Work is O(N²) per evaluation, threaded over target nodes (results independent of threads).

@@ -1,0 +1,85 @@
+#pragma once
+// Direct fast solver of the constant-coefficient problem  (a − b ∇²_h) φ = f  on the MAC grid of
+// grid.hpp, exact to round-off for the standard 7-point second-order Laplacian ∇²_h.
+//
+// Method: real 2-D FFT (FFTW r2c / c2r, nz × nx) of every y plane diagonalises the periodic x and
+// z second differences, with eigenvalues −(4/dx²) sin²(π kx/nx) − (4/dz²) sin²(π kz/nz); each
+// Fourier mode then leaves one tridiagonal system in y, solved by the Thomas algorithm whose
+// pivots are precomputed per mode and cached by (a, b).
+//
+// The three y-boundary kinds:
+//   Location::CellY, Bc::Neumann   — pressure / projection. ny planes, ghost φ_{−1} = φ_0,
+//       φ_ny = φ_{ny−1}. For a = 0 the (0,0) mode is singular: the mean of f is projected out
+//       (the solve is then of f − mean f) and the returned φ has zero mean.
+//   Location::CellY, Bc::Dirichlet — u and w. ny planes, wall values g_bottom (y = 0) and g_top
+//       (y = Ly) through ghosts φ_{−1} = 2 g_bottom − φ_0, φ_ny = 2 g_top − φ_{ny−1}.
+//   Location::FaceY, Bc::Dirichlet — v. ny + 1 planes, φ = 0 at j = 0 and j = ny; the unknowns
+//       are j = 1..ny−1, planes 0 and ny of f are ignored and are set to zero in φ.
+// The x position of the field (u sits on x-faces) does not matter: x and z are periodic with the
+// same spacing for every component.
+//
+// The y systems are definite, and the Thomas algorithm stable, when a·b ≥ 0 (a ≥ 0, b > 0 is SPD;
+// a = 0, b = −1 is the plain Laplacian ∇²φ = f).
+//
+// Threads: the plane FFTs are split across the OpenMP threads (one plan executed on different
+// arrays, which FFTW allows), the y sweeps across blocks of modes. The partition never changes
+// the arithmetic, so the result is bitwise independent of the thread count for a given solver
+// object. FFTW's planner is not thread-safe: construction and destruction are serialised by a
+// mutex here, but must not race with FFTW planning done elsewhere without that mutex.
+#include <memory>
+
+#include "grid.hpp"
+
+namespace caps::ft {
+
+enum class Location { CellY, FaceY };  // y position of the unknowns: cell centres or y-faces
+enum class Bc { Neumann, Dirichlet };  // homogeneous Neumann, or Dirichlet at the walls
+
+// FFTW planner effort. Measure times candidate algorithms once at construction (tens of ms at
+// production size, and the chosen plan may differ between runs, i.e. round-off-level differences
+// between solver objects); Estimate is immediate and deterministic.
+enum class Planning { Estimate, Measure };
+
+// Number of y planes of a field at loc: ny (CellY) or ny + 1 (FaceY).
+int planes_of(const Grid& g, Location loc);
+
+// out = (a − b ∇²_h) phi with the boundary conditions of (loc, bc) and the given wall values
+// (Dirichlet CellY only; FaceY walls are zero). For FaceY, out is zero on planes 0 and ny.
+// phi and out must be distinct fields of the right plane count.
+void apply_operator(Location loc, Bc bc, double a, double b, const Field& phi, Field& out,
+                    double g_bottom = 0.0, double g_top = 0.0);
+
+class FftSolver {
+ public:
+  FftSolver(const Grid& g, Location loc, Bc bc, Planning planning = Planning::Measure);
+  ~FftSolver();
+  FftSolver(FftSolver&&) noexcept;
+  FftSolver& operator=(FftSolver&&) noexcept;
+  FftSolver(const FftSolver&) = delete;
+  FftSolver& operator=(const FftSolver&) = delete;
+
+  // Solves (a − b ∇²_h) phi = f. phi may be the same object as f. Uses internal work arrays, so
+  // one object must not be used by two threads at once. Throws std::invalid_argument on a
+  // field of the wrong shape or a = b = 0, std::runtime_error on a zero pivot (indefinite a, b).
+  void solve(double a, double b, const Field& f, Field& phi, double g_bottom = 0.0,
+             double g_top = 0.0);
+
+  // apply_operator with this solver's location and boundary condition.
+  void apply(double a, double b, const Field& phi, Field& out, double g_bottom = 0.0,
+             double g_top = 0.0) const;
+
+  const Grid& grid() const;
+  Location location() const;
+  Bc bc() const;
+  int planes() const;  // y planes of f and phi
+
+  // How many (a, b) factorisations are kept (least recently used dropped first); default 2,
+  // enough for one object alternating between two time-step sizes.
+  void set_cache_capacity(int n);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace caps::ft

@@ -1,0 +1,79 @@
+#include "flow_solver.hpp"
+
+#include "operators.hpp"
+
+namespace caps::ft {
+
+FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
+    : u(g),
+      p(g, g.ny),
+      N_prev(g),
+      g_(g),
+      props_(props),
+      solve_u_(g, Location::CellY, Bc::Dirichlet),
+      solve_v_(g, Location::FaceY, Bc::Dirichlet),
+      solve_p_(g, Location::CellY, Bc::Neumann),
+      N_(g),
+      rhs_(g),
+      div_(g, g.ny),
+      phi_(g, g.ny) {}
+
+void FlowSolver::set_couette() {
+  for (int j = 0; j < g_.ny; ++j)
+    for (int k = 0; k < g_.nz; ++k)
+      for (int i = 0; i < g_.nx; ++i) {
+        u.u(i, j, k) = props_.U_top * (j + 0.5) / g_.ny;
+        u.w(i, j, k) = 0.0;
+        p(i, j, k) = 0.0;
+      }
+  std::fill(u.v.data.begin(), u.v.data.end(), 0.0);
+  have_history = false;
+}
+
+void FlowSolver::step(double dt, const Velocity& f) {
+  const double rho = props_.rho, mu = props_.mu;
+  const double a = rho / dt, b = 0.5 * mu;
+  advection(u, N_);
+  if (!have_history) {  // first step: forward Euler advection (AB2 with Nⁿ⁻¹ = Nⁿ)
+    N_prev = N_;
+    dt_prev = dt;
+  }
+  const double r = dt / dt_prev, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
+
+  // Right-hand sides, component by component; the explicit half of the viscous term uses the
+  // same discrete operator and wall values as the implicit solve: (μ/2)∇²uⁿ = −apply(0, −μ/2).
+  struct Comp {
+    Field *q, *N, *Np, *rhs;
+    const Field* f;
+    FftSolver* solver;
+    double g_top;
+  };
+  Comp comps[3] = {{&u.u, &N_.u, &N_prev.u, &rhs_.u, &f.u, &solve_u_, props_.U_top},
+                   {&u.v, &N_.v, &N_prev.v, &rhs_.v, &f.v, &solve_v_, 0.0},
+                   {&u.w, &N_.w, &N_prev.w, &rhs_.w, &f.w, &solve_u_, 0.0}};
+  for (Comp& c : comps) {
+    Field lap(g_, c.q->planes);
+    c.solver->apply(0.0, -b, *c.q, lap, 0.0, c.g_top);  // (μ/2) ∇²uⁿ
+    const std::size_t n = c.q->data.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m)
+      c.rhs->data[m] = a * c.q->data[m] - rho * (c1 * c.N->data[m] + c0 * c.Np->data[m]) +
+                       lap.data[m] + c.f->data[m];
+  }
+  add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
+  for (Comp& c : comps) c.solver->solve(a, b, *c.rhs, *c.q, 0.0, c.g_top);
+
+  // Projection.
+  divergence(u, div_);
+  Field rhs_p(g_, g_.ny);
+  for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p.data[m] = a * div_.data[m];
+  solve_p_.solve(0.0, -1.0, rhs_p, phi_);
+  add_gradient(phi_, -1.0 / a, u);
+  for (std::size_t m = 0; m < p.data.size(); ++m) p.data[m] += phi_.data[m] - b * div_.data[m];
+
+  std::swap(N_prev, N_);
+  dt_prev = dt;
+  have_history = true;
+}
+
+}  // namespace caps::ft

@@ -1,0 +1,46 @@
+#pragma once
+// Incompressible Navier–Stokes on the MAC grid (constant ρ, μ; λ = 1), one step:
+//   1. predictor, Crank–Nicolson viscosity and Adams–Bashforth-2 advection:
+//        (ρ/Δt − (μ/2)∇²) u* = (ρ/Δt) uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] − ∇pⁿ + (μ/2)∇²uⁿ + f,
+//      r = Δtⁿ/Δtⁿ⁻¹, solved per component by FFT in x, z + tridiagonal in y (fft_solver.hpp);
+//   2. projection: ∇²φ = (ρ/Δt)∇·u* (Neumann walls), u = u* − (Δt/ρ)∇φ;
+//   3. pressure update in rotational form: pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*.
+// Walls: u = w = 0 at y = 0; u = U, w = 0 at y = L_y; v = 0 on both.
+#include <memory>
+
+#include "fft_solver.hpp"
+#include "grid.hpp"
+
+namespace caps::ft {
+
+struct FluidProperties {
+  double rho = 0.05;   // ρ = Re in the units of the notes
+  double mu = 1.0;
+  double U_top = 10.0; // top-wall speed γ̇ L_y
+};
+
+class FlowSolver {
+ public:
+  FlowSolver(const Grid& g, FluidProperties props);
+  void set_couette();  // u = U y / L_y, v = w = 0, p = 0
+  // Advances u, p by dt with the body-force density f (force per volume on the faces).
+  void step(double dt, const Velocity& f);
+
+  const Grid& grid() const { return g_; }
+  Velocity u;
+  Field p;
+  const FluidProperties& properties() const { return props_; }
+  // State for checkpoints: the advection history and the previous step.
+  Velocity N_prev;
+  double dt_prev = 0.0;
+  bool have_history = false;
+
+ private:
+  Grid g_;
+  FluidProperties props_;
+  FftSolver solve_u_, solve_v_, solve_p_;
+  Velocity N_, rhs_;
+  Field div_, phi_;
+};
+
+}  // namespace caps::ft

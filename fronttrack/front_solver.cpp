@@ -1,0 +1,81 @@
+#include "front_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "membrane/make_interface.hpp"
+#include "mesh/mesh_upkeep.hpp"
+#include "operators.hpp"
+#include "spread_interp.hpp"
+
+namespace caps::ft {
+
+namespace {
+constexpr double kDropMeshRelaxation = 2.0;  // as the boundary-element solver (bem/dynamics.hpp)
+}
+
+Grid grid_of(const Case& c) {
+  const auto& d = c.fronttrack.domain;
+  const auto& n = c.fronttrack.cells;
+  return Grid{n[0], n[1], n[2], d[0], d[1], d[2]};
+}
+
+FluidProperties fluid_of(const Case& c) {
+  // Units of the notes: a = γ̇ = μ_m = 1 ⇒ ρ = Re (Re = ρ γ̇ a²/μ_m).
+  const double a = c.particle.radius, g = c.flow.shear_rate;
+  return FluidProperties{c.flow.reynolds / (g * a * a), 1.0, g * c.fronttrack.domain[1]};
+}
+
+FrontSolver::FrontSolver(const Case& c)
+    : case_(c),
+      mesh_(initial_mesh(c)),
+      force_(make_interface_force(c, mesh_)),
+      flow_(grid_of(c), fluid_of(c)),
+      f_(grid_of(c)) {
+  X = mesh_.x;
+  flow_.set_couette();
+  min_edge_ = INFINITY;
+  for (const auto& e : mesh_.edges()) min_edge_ = std::min(min_edge_, (X[e[0]] - X[e[1]]).norm());
+}
+
+void FrontSolver::step(double dt) {
+  const Grid& g = flow_.grid();
+  Points U0, Uh, U1, F;
+  interpolate(g, flow_.u, X, U0);
+  Points Xh(X.size());
+  for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
+  force_->forces(Xh, F);
+  for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
+  const DeltaStencils st(g, Xh);
+  spread(st, F, f_);
+  interpolate(st, flow_.u, Uh);  // uⁿ at the midpoint positions
+  flow_.step(dt, f_);
+  interpolate(st, flow_.u, U1);
+  for (std::size_t n = 0; n < X.size(); ++n) Uh[n] = 0.5 * (Uh[n] + U1[n]);
+  if (case_.is_drop()) {
+    Points W;
+    drop_mesh_velocity(mesh_, Xh, Uh, kDropMeshRelaxation * case_.flow.shear_rate, W);
+    Uh.swap(W);
+  }
+  for (std::size_t n = 0; n < X.size(); ++n) X[n] += dt * Uh[n];
+  t += dt;
+  ++steps;
+}
+
+void FrontSolver::sample_state(Points& F, Points& U) const {
+  force_->forces(X, F);
+  interpolate(flow_.grid(), flow_.u, X, U);
+}
+
+double FrontSolver::automatic_dt() const {
+  const Grid& g = flow_.grid();
+  const double h = std::min({g.dx(), g.dy(), g.dz()});
+  const double umax = std::max(max_speed(flow_.u), flow_.properties().U_top);
+  const double adv = case_.fronttrack.cfl * h / umax;
+  // Membrane limit on the grid scale: the front cannot resolve finer than the kernel width.
+  const double mem = case_.fronttrack.safety * kMembraneStability * case_.particle.capillary *
+                     std::max(h, min_edge_) / case_.flow.shear_rate;
+  return std::min(adv, mem);
+}
+
+}  // namespace caps::ft

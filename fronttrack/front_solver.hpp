@@ -1,0 +1,47 @@
+#pragma once
+// One front-tracking step (λ = 1), the immersed-boundary midpoint scheme:
+//   X^{n+½} = Xⁿ + (Δt/2) I[uⁿ](Xⁿ)            (I: interpolation with the delta kernel)
+//   F = F_node(X^{n+½}) (common/),  f = S[F](X^{n+½})  (S: spreading, the adjoint of I)
+//   uⁿ⁺¹ = NavierStokes(uⁿ, f)                   (flow_solver.hpp)
+//   Xⁿ⁺¹ = Xⁿ + Δt · ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½})  (drops: plus the tangential mesh relaxation)
+// Second order in time for the front and the fluid.
+#include <memory>
+
+#include "flow_solver.hpp"
+#include "io/case_file.hpp"
+#include "membrane/interface_force.hpp"
+
+namespace caps::ft {
+
+Grid grid_of(const Case& c);
+FluidProperties fluid_of(const Case& c);
+
+class FrontSolver {
+ public:
+  explicit FrontSolver(const Case& c);
+  void step(double dt);
+  // Forces and interpolated velocities at the current X (for diagnostics).
+  void sample_state(Points& F, Points& U) const;
+  double automatic_dt() const;
+
+  const Case& case_params() const { return case_; }
+  const SurfaceMesh& mesh() const { return mesh_; }
+  FlowSolver& flow() { return flow_; }
+  const FlowSolver& flow() const { return flow_; }
+  Points X;      // current node positions
+  double t = 0;  // current time
+  long steps = 0;
+
+ private:
+  Case case_;
+  SurfaceMesh mesh_;  // reference configuration and connectivity
+  std::unique_ptr<InterfaceForce> force_;
+  FlowSolver flow_;
+  Velocity f_;  // body force buffer
+  double min_edge_;
+};
+
+// Stability limit of the explicit membrane coupling, dt ≤ C ε Δ/γ̇ (capsules; Ca for drops).
+inline constexpr double kMembraneStability = 1.0;
+
+}  // namespace caps::ft

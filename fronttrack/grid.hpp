@@ -1,0 +1,49 @@
+#pragma once
+// Uniform staggered (MAC) grid of the front-tracking solver: periodic in x and z, no-slip walls
+// at y = 0 (at rest) and y = L_y (moving at U in x). Cell (i, j, k) spans
+// [i dx, (i+1) dx] × [j dy, (j+1) dy] × [k dz, (k+1) dz].
+//   p, and any cell-centred scalar:   ((i+½)dx, (j+½)dy, (k+½)dz),  j = 0..ny−1
+//   u (x-velocity) on x-faces:        (i dx,     (j+½)dy, (k+½)dz),  j = 0..ny−1
+//   v (y-velocity) on y-faces:        ((i+½)dx,  j dy,     (k+½)dz),  j = 0..ny  (v = 0 at j = 0, ny)
+//   w (z-velocity) on z-faces:        ((i+½)dx,  (j+½)dy, k dz),      j = 0..ny−1
+// Storage: x fastest, then z, then y — index (j·nz + k)·nx + i — so that every y plane is one
+// contiguous nz × nx block for the 2-D real FFTs, and a y line of one Fourier mode has stride
+// nx·nz (v has ny + 1 planes).
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace caps::ft {
+
+struct Grid {
+  int nx, ny, nz;
+  double Lx, Ly, Lz;
+  double dx() const { return Lx / nx; }
+  double dy() const { return Ly / ny; }
+  double dz() const { return Lz / nz; }
+  std::size_t plane() const { return static_cast<std::size_t>(nx) * nz; }
+  std::size_t cells() const { return plane() * ny; }
+  // Index of (i, j, k) in a field with any number of y planes (periodic i, k must be in range).
+  std::size_t at(int i, int j, int k) const {
+    return (static_cast<std::size_t>(j) * nz + k) * nx + i;
+  }
+};
+
+// A scalar field on ny (cell-centred in y) or ny + 1 (y-faces) planes.
+struct Field {
+  Grid g;
+  int planes;  // ny or ny + 1
+  std::vector<double> data;
+  Field(const Grid& grid, int np) : g(grid), planes(np), data(grid.plane() * np, 0.0) {}
+  double& operator()(int i, int j, int k) { return data[g.at(i, j, k)]; }
+  double operator()(int i, int j, int k) const { return data[g.at(i, j, k)]; }
+};
+
+struct Velocity {
+  Field u, v, w;
+  explicit Velocity(const Grid& g) : u(g, g.ny), v(g, g.ny + 1), w(g, g.ny) {}
+};
+
+inline int wrap(int i, int n) { return ((i % n) + n) % n; }
+
+}  // namespace caps::ft

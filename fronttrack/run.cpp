@@ -1,0 +1,109 @@
+#include "run.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+
+#include "checkpoint.hpp"
+#include "diagnostics/sample.hpp"
+#include "diagnostics/tank_treading.hpp"
+#include "diagnostics/shape.hpp"
+#include "front_solver.hpp"
+#include "io/diagnostics_h5.hpp"
+#include "io/progress.hpp"
+#include "io/xdmf_snapshots.hpp"
+#include "operators.hpp"
+
+namespace caps::ft {
+
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int s) { g_signal = s; }
+
+void check_health(const FrontSolver& s, double umax_allowed) {
+  const double umax = max_speed(s.flow().u);
+  if (!std::isfinite(umax) || umax > umax_allowed) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "t = %.4g (step %ld): the run became unstable (max |u| = %.3g); "
+                  "reduce [fronttrack] dt or safety", s.t, s.steps, umax);
+    throw SolverError(buf);
+  }
+  for (const auto& x : s.X)
+    if (!x.allFinite()) throw SolverError("t = " + std::to_string(s.t) + ": non-finite front position");
+}
+
+}  // namespace
+
+int run(const Case& c, const RunOptions& o) {
+  FrontSolver s(c);
+  const auto ckpt = o.out_dir / "checkpoint.h5";
+  double next_sample = 0.0, next_snapshot = 0.0;
+  std::filesystem::create_directories(o.out_dir);
+  const bool resumed = o.resume && read_checkpoint(ckpt, s, next_sample, next_snapshot);
+  if (o.resume && !resumed && !o.quiet)
+    std::fprintf(stderr, "ftcapsule: no checkpoint in %s, starting from t = 0\n", o.out_dir.c_str());
+  DiagnosticsWriter out(o.out_dir, c, "ftcapsule", resumed);
+  out.add_extra_scalar("dt");
+  out.add_extra_scalar("max_divergence");
+  if (resumed) out.truncate_after(next_sample - 0.5 * c.run.output_interval);
+  std::unique_ptr<SnapshotWriter> snaps;
+  if (c.run.snapshot_interval > 0) {
+    snaps = std::make_unique<SnapshotWriter>(o.out_dir, resumed);
+    if (resumed) snaps->truncate_after(next_snapshot - 0.5 * c.run.snapshot_interval);
+  }
+  const Grid& g = s.flow().grid();
+  if (!o.quiet)
+    std::fprintf(stderr, "ftcapsule: grid %d x %d x %d, %d front nodes, Re = %g%s\n", g.nx, g.ny, g.nz,
+                 s.mesh().num_nodes(), c.flow.reynolds, resumed ? ", resumed" : "");
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  Progress progress(s.t, c.run.t_end, o.quiet);
+  const double umax_allowed = 100.0 * s.flow().properties().U_top;
+  double last_ckpt = 0.0, dt = 0.0;
+  const double eps_t = 1e-9 * c.run.t_end;
+  Points F, U;
+  while (true) {
+    if (s.t >= next_sample - eps_t) {
+      s.sample_state(F, U);
+      DiagnosticsSample d = make_sample(s.t, s.mesh(), s.X, F, U, c.particle.viscosity_ratio,
+                                        c.flow.shear_rate);
+      d.extras["dt"] = dt;
+      d.extras["max_divergence"] = max_abs_divergence(s.flow().u);
+      out.append(d);
+      next_sample += c.run.output_interval;
+    }
+    if (snaps && s.t >= next_snapshot - eps_t) {
+      snaps->write(s.t, s.X, s.mesh().tri);
+      next_snapshot += c.run.snapshot_interval;
+    }
+    if (s.t >= c.run.t_end - eps_t) break;
+    const int sig = g_signal.load();
+    if (sig != 0 || progress.seconds() - last_ckpt > o.checkpoint_seconds) {
+      write_checkpoint(ckpt, s, next_sample, next_snapshot);
+      last_ckpt = progress.seconds();
+      if (sig != 0) {
+        progress.finish();
+        std::fprintf(stderr, "ftcapsule: stopped by signal %d at t = %.4g; checkpoint written, "
+                     "continue with --resume\n", sig, s.t);
+        return 130;
+      }
+    }
+    // Land exactly on the next sampling time or t_end.
+    const double limit = c.fronttrack.dt > 0 ? c.fronttrack.dt : s.automatic_dt();
+    dt = std::min({limit, next_sample - s.t, c.run.t_end - s.t});
+    try {
+      s.step(dt);
+    } catch (const std::runtime_error& e) {  // e.g. the front reached the wall's kernel band
+      throw SolverError("t = " + std::to_string(s.t) + ": " + e.what());
+    }
+    check_health(s, umax_allowed);
+    progress.update(s.t, s.steps);
+  }
+  progress.finish();
+  write_checkpoint(ckpt, s, next_sample, next_snapshot);
+  return 0;
+}
+
+}  // namespace caps::ft
