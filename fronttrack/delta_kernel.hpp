@@ -54,4 +54,19 @@ inline Stencil1D stencil1d(double xi, Kernel k = Kernel::Cosine4) {
   return {static_cast<int>(f) - 1, weights4(xi - f, k)};
 }
 
+// Stencils of ξ and of ξ − ½ together (face and cell-centre positions in one direction). For the
+// cosine kernel both come from one sincos: the half-cell shift is a rotation by π/4.
+inline std::array<Stencil1D, 2> stencil_pair(double xi, Kernel k = Kernel::Cosine4) {
+  if (k != Kernel::Cosine4) return {stencil1d(xi, k), stencil1d(xi - 0.5, k)};
+  const double f = std::floor(xi), u = xi - f;
+  const double c = std::cos(0.5 * std::numbers::pi * u), s = std::sin(0.5 * std::numbers::pi * u);
+  const double r = 0.5 * std::numbers::sqrt2;
+  const bool upper = u >= 0.5;  // then ξ − ½ lies in the same unit interval
+  const double c2 = upper ? r * (c + s) : r * (c - s), s2 = upper ? r * (s - c) : r * (s + c);
+  const int i0 = static_cast<int>(f) - 1;
+  return {Stencil1D{i0, {0.25 * (1.0 - s), 0.25 * (1.0 + c), 0.25 * (1.0 + s), 0.25 * (1.0 - c)}},
+          Stencil1D{upper ? i0 : i0 - 1,
+                    {0.25 * (1.0 - s2), 0.25 * (1.0 + c2), 0.25 * (1.0 + s2), 0.25 * (1.0 - c2)}}};
+}
+
 }  // namespace caps::ft

@@ -5,7 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
+#include <iterator>
+#include <limits>
 #include <list>
 #include <mutex>
 #include <numbers>
@@ -142,10 +143,10 @@ struct FftSolver::Impl {
   std::vector<double> lam;      // x–z eigenvalue of every mode
 
   struct Factor {
-    double a, b;
-    double l;                // scaled off-diagonal
+    double a = 0.0, b = 0.0;
+    double l = 0.0;          // scaled off-diagonal
     std::vector<double> ip;  // scaled inverse pivots, n × nm
-    bool singular;           // (0,0) mode pinned (Neumann, a = 0)
+    bool singular = false;   // (0,0) mode pinned (Neumann, a = 0)
   };
   std::list<Factor> cache;
   std::size_t capacity = 2;
@@ -189,35 +190,43 @@ const FftSolver::Impl::Factor& FftSolver::Impl::factor(double a, double b) {
   const double N = static_cast<double>(g.nx) * g.nz;
   const double cy = b / (g.dy() * g.dy());
   const double end_shift = loc == Location::FaceY ? 0.0 : (bc == Bc::Neumann ? -cy : cy);
-  Factor f{a, b, -cy * N, std::vector<double>(static_cast<std::size_t>(n) * nm), false};
+  // Reuse the least recently used entry's storage when full: fresh pages are not free.
+  if (cache.size() >= capacity)
+    cache.splice(cache.begin(), cache, std::prev(cache.end()));
+  else
+    cache.emplace_front();
+  Factor& f = cache.front();
+  f.a = f.b = std::numeric_limits<double>::quiet_NaN();  // invalid until complete
+  f.l = -cy * N;
+  f.ip.resize(static_cast<std::size_t>(n) * nm);
   f.singular = loc == Location::CellY && bc == Bc::Neumann && a == 0.0;
   const double l2 = f.l * f.l;
-  bool bad = false;
-  const std::ptrdiff_t snm = static_cast<std::ptrdiff_t>(nm);
-#pragma omp parallel for schedule(static) reduction(|| : bad)
-  for (std::ptrdiff_t m = 0; m < snm; ++m) {
-    const double d = (a - b * lam[m] + 2.0 * cy) * N;
-    const double dend = d + end_shift * N;
-    double piv = 0.0;
+  // j outer, modes inner: the pivot recurrence is serial in j but independent across modes, so
+  // the inner loop vectorises.
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const std::size_t chunk = (nm + nt - 1) / nt;
+    const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
     for (int j = 0; j < n; ++j) {
-      double dj = (j == 0 || j == n - 1) ? dend : d;
-      if (n == 1) dj = d + 2.0 * end_shift * N;
-      piv = j == 0 ? dj : dj - l2 / piv;
-      double ipj;
-      if (m == 0 && f.singular && j == n - 1) {
-        ipj = 0.0;  // pins x_{n−1} = 0; the compatible last equation is then implied
-      } else {
-        ipj = 1.0 / piv;
-        if (!std::isfinite(ipj) || piv == 0.0) bad = true;
+      // End rows carry the ghost rule (both ends at once when n = 1).
+      const double shift = (j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0);
+      double* __restrict ip = f.ip.data() + static_cast<std::size_t>(j) * nm;
+      const double* __restrict prev = j == 0 ? ip : ip - nm;
+      for (std::size_t m = m0; m < m1; ++m) {
+        const double d = (a - b * lam[m] + 2.0 * cy + shift) * N;
+        const double piv = j == 0 ? d : d - l2 * prev[m];
+        ip[m] = 1.0 / piv;
       }
-      f.ip[static_cast<std::size_t>(j) * nm + m] = ipj;
     }
   }
-  if (bad)
+  // The singular (0,0) mode: pin x_{n−1} = 0; its compatible last equation is then implied.
+  if (f.singular) f.ip[static_cast<std::size_t>(n - 1) * nm] = 0.0;
+  if (!std::all_of(f.ip.begin(), f.ip.end(), [](double v) { return std::isfinite(v); }))
     throw std::runtime_error("fft_solver: zero pivot in the y sweep (a, b not definite?)");
-  if (cache.size() >= capacity) cache.pop_back();
-  cache.push_front(std::move(f));
-  return cache.front();
+  f.a = a;
+  f.b = b;
+  return f;
 }
 
 namespace {

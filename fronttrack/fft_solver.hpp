@@ -35,9 +35,11 @@ namespace caps::ft {
 enum class Location { CellY, FaceY };  // y position of the unknowns: cell centres or y-faces
 enum class Bc { Neumann, Dirichlet };  // homogeneous Neumann, or Dirichlet at the walls
 
-// FFTW planner effort. Measure times candidate algorithms once at construction (tens of ms at
-// production size, and the chosen plan may differ between runs, i.e. round-off-level differences
-// between solver objects); Estimate is immediate and deterministic.
+// FFTW planner effort. Measure times candidate plans at construction (~0.4 s at 96 × 96 × 48,
+// once per process: FFTW keeps the result as wisdom); there the solve took 1.5 ms against
+// 2.2 ms with Estimate's heuristic plan (one core). The timed choice can differ between processes, so two runs (e.g.
+// an uninterrupted run and a restarted one) may differ at round-off level; Estimate plans are
+// chosen without timing, the same in every process unless Measure wisdom already exists in it.
 enum class Planning { Estimate, Measure };
 
 // Number of y planes of a field at loc: ny (CellY) or ny + 1 (FaceY).

@@ -1,5 +1,7 @@
 #include "flow_solver.hpp"
 
+#include <optional>
+
 #include "operators.hpp"
 
 namespace caps::ft {
@@ -10,13 +12,16 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
       N_prev(g),
       g_(g),
       props_(props),
-      solve_u_(g, Location::CellY, Bc::Dirichlet),
-      solve_v_(g, Location::FaceY, Bc::Dirichlet),
-      solve_p_(g, Location::CellY, Bc::Neumann),
+      // Estimate plans are deterministic: a resumed run then repeats an uninterrupted one bitwise.
+      solve_u_(g, Location::CellY, Bc::Dirichlet, Planning::Estimate),
+      solve_v_(g, Location::FaceY, Bc::Dirichlet, Planning::Estimate),
+      solve_p_(g, Location::CellY, Bc::Neumann, Planning::Estimate),
       N_(g),
       rhs_(g),
+      lap_(g),
       div_(g, g.ny),
-      phi_(g, g.ny) {}
+      phi_(g, g.ny),
+      rhs_p_(g, g.ny) {}
 
 void FlowSolver::set_couette() {
   for (int j = 0; j < g_.ny; ++j)
@@ -33,7 +38,10 @@ void FlowSolver::set_couette() {
 void FlowSolver::step(double dt, const Velocity& f) {
   const double rho = props_.rho, mu = props_.mu;
   const double a = rho / dt, b = 0.5 * mu;
-  advection(u, N_);
+  {
+    Stopwatch sw(timers.advection);
+    advection(u, N_);
+  }
   if (!have_history) {  // first step: forward Euler advection (AB2 with Nⁿ⁻¹ = Nⁿ)
     N_prev = N_;
     dt_prev = dt;
@@ -43,16 +51,18 @@ void FlowSolver::step(double dt, const Velocity& f) {
   // Right-hand sides, component by component; the explicit half of the viscous term uses the
   // same discrete operator and wall values as the implicit solve: (μ/2)∇²uⁿ = −apply(0, −μ/2).
   struct Comp {
-    Field *q, *N, *Np, *rhs;
+    Field *q, *N, *Np, *rhs, *lap;
     const Field* f;
     FftSolver* solver;
     double g_top;
   };
-  Comp comps[3] = {{&u.u, &N_.u, &N_prev.u, &rhs_.u, &f.u, &solve_u_, props_.U_top},
-                   {&u.v, &N_.v, &N_prev.v, &rhs_.v, &f.v, &solve_v_, 0.0},
-                   {&u.w, &N_.w, &N_prev.w, &rhs_.w, &f.w, &solve_u_, 0.0}};
+  Comp comps[3] = {{&u.u, &N_.u, &N_prev.u, &rhs_.u, &lap_.u, &f.u, &solve_u_, props_.U_top},
+                   {&u.v, &N_.v, &N_prev.v, &rhs_.v, &lap_.v, &f.v, &solve_v_, 0.0},
+                   {&u.w, &N_.w, &N_prev.w, &rhs_.w, &lap_.w, &f.w, &solve_u_, 0.0}};
+  std::optional<Stopwatch> sw;
+  sw.emplace(timers.viscous);
   for (Comp& c : comps) {
-    Field lap(g_, c.q->planes);
+    Field& lap = *c.lap;
     c.solver->apply(0.0, -b, *c.q, lap, 0.0, c.g_top);  // (μ/2) ∇²uⁿ
     const std::size_t n = c.q->data.size();
 #pragma omp parallel for schedule(static)
@@ -62,14 +72,15 @@ void FlowSolver::step(double dt, const Velocity& f) {
   }
   add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
   for (Comp& c : comps) c.solver->solve(a, b, *c.rhs, *c.q, 0.0, c.g_top);
+  sw.emplace(timers.poisson);
 
   // Projection.
   divergence(u, div_);
-  Field rhs_p(g_, g_.ny);
-  for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p.data[m] = a * div_.data[m];
-  solve_p_.solve(0.0, -1.0, rhs_p, phi_);
+  for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p_.data[m] = a * div_.data[m];
+  solve_p_.solve(0.0, -1.0, rhs_p_, phi_);
   add_gradient(phi_, -1.0 / a, u);
   for (std::size_t m = 0; m < p.data.size(); ++m) p.data[m] += phi_.data[m] - b * div_.data[m];
+  sw.reset();
 
   std::swap(N_prev, N_);
   dt_prev = dt;

@@ -10,6 +10,7 @@
 
 #include "fft_solver.hpp"
 #include "grid.hpp"
+#include "step_timers.hpp"
 
 namespace caps::ft {
 
@@ -25,6 +26,7 @@ class FlowSolver {
   void set_couette();  // u = U y / L_y, v = w = 0, p = 0
   // Advances u, p by dt with the body-force density f (force per volume on the faces).
   void step(double dt, const Velocity& f);
+  StepTimers timers;
 
   const Grid& grid() const { return g_; }
   Velocity u;
@@ -39,8 +41,8 @@ class FlowSolver {
   Grid g_;
   FluidProperties props_;
   FftSolver solve_u_, solve_v_, solve_p_;
-  Velocity N_, rhs_;
-  Field div_, phi_;
+  Velocity N_, rhs_, lap_;
+  Field div_, phi_, rhs_p_;
 };
 
 }  // namespace caps::ft

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "membrane/make_interface.hpp"
 #include "mesh/mesh_upkeep.hpp"
 #include "operators.hpp"
 #include "spread_interp.hpp"
+#include "step_timers.hpp"
 
 namespace caps::ft {
 
@@ -40,17 +42,31 @@ FrontSolver::FrontSolver(const Case& c)
 
 void FrontSolver::step(double dt) {
   const Grid& g = flow_.grid();
-  Points U0, Uh, U1, F;
-  interpolate(g, flow_.u, X, U0);
-  Points Xh(X.size());
+  StepTimers& tm = flow_.timers;
+  Points U0, Uh, U1, F, Xh(X.size());
+  std::optional<DeltaStencils> st;
+  {
+    Stopwatch sw(tm.spread_interp);
+    interpolate(g, flow_.u, X, U0);
+  }
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
-  force_->forces(Xh, F);
-  for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
-  const DeltaStencils st(g, Xh);
-  spread(st, F, f_);
-  interpolate(st, flow_.u, Uh);  // uⁿ at the midpoint positions
+  {
+    Stopwatch sw(tm.membrane);
+    force_->forces(Xh, F);
+  }
+  {
+    Stopwatch sw(tm.spread_interp);
+    for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
+    st.emplace(g, Xh);
+    spread(*st, F, f_);
+    interpolate(*st, flow_.u, Uh);  // uⁿ at the midpoint positions
+  }
   flow_.step(dt, f_);
-  interpolate(st, flow_.u, U1);
+  {
+    Stopwatch sw(tm.spread_interp);
+    interpolate(*st, flow_.u, U1);
+  }
+  Stopwatch sw(tm.front);
   for (std::size_t n = 0; n < X.size(); ++n) Uh[n] = 0.5 * (Uh[n] + U1[n]);
   if (case_.is_drop()) {
     Points W;
@@ -58,6 +74,7 @@ void FrontSolver::step(double dt) {
     Uh.swap(W);
   }
   for (std::size_t n = 0; n < X.size(); ++n) X[n] += dt * Uh[n];
+  ++tm.steps;
   t += dt;
   ++steps;
 }

@@ -103,6 +103,14 @@ int run(const Case& c, const RunOptions& o) {
   }
   progress.finish();
   write_checkpoint(ckpt, s, next_sample, next_snapshot);
+  const StepTimers& tm = s.flow().timers;
+  if (!o.quiet && tm.steps > 0) {
+    const double n = static_cast<double>(tm.steps);
+    std::fprintf(stderr, "ftcapsule: %ld steps, %.4f s/step: advection %.4f, viscous %.4f, poisson %.4f, "
+                 "membrane %.4f, spread/interp %.4f, front %.4f\n", tm.steps, tm.total() / n,
+                 tm.advection / n, tm.viscous / n, tm.poisson / n, tm.membrane / n,
+                 tm.spread_interp / n, tm.front / n);
+  }
   return 0;
 }
 

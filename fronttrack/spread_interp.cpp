@@ -42,14 +42,23 @@ void check_count(const DeltaStencils& s, std::size_t count, const char* what) {
                                 " values for " + std::to_string(s.n) + " nodes");
 }
 
-DeltaStencils::Periodic periodic(double xi, int nper, Kernel k) {
-  // Reduce to one period first so that the integer index cannot overflow after long drifts.
+// Face and centre stencils of a periodic direction, indices wrapped into [0, nper).
+void periodic_pair(double xi, int nper, Kernel k, DeltaStencils::Periodic& face,
+                   DeltaStencils::Periodic& centre) {
+  // Reduce to one period first so that the integer index cannot overflow after long drifts;
+  // every index is then within one period of the range and a compare wraps it.
   xi -= nper * std::floor(xi / nper);
-  const Stencil1D s = stencil1d(xi, k);
-  DeltaStencils::Periodic p;
-  p.w = s.w;
-  for (int m = 0; m < 4; ++m) p.idx[m] = wrap(s.i0 + m, nper);
-  return p;
+  const auto st = stencil_pair(xi, k);
+  DeltaStencils::Periodic* out[2] = {&face, &centre};
+  for (int o = 0; o < 2; ++o) {
+    out[o]->w = st[o].w;
+    for (int m = 0; m < 4; ++m) {
+      int i = st[o].i0 + m;
+      i += i < 0 ? nper : 0;
+      i -= i >= nper ? nper : 0;
+      out[o]->idx[m] = i;
+    }
+  }
 }
 
 // Adds every node's contribution q(n) δ_h to plane j of a field at offsets o. Only this call
@@ -72,10 +81,20 @@ void spread_plane(const DeltaStencils& s, Offsets o, Q q, std::vector<double>& f
       const double a = q(n) * ys[n].w[j - b] * inv_dv;
       const auto& X = xs[n];
       const auto& Z = zs[n];
-      for (int c = 0; c < 4; ++c) {
-        double* row = plane + Z.idx[c] * nx;
-        const double az = a * Z.w[c];
-        for (int l = 0; l < 4; ++l) row[X.idx[l]] += az * X.w[l];
+      if (X.idx[3] == X.idx[0] + 3) {  // x stencil not split by the seam: one 4-wide update
+        const std::array<double, 4> wx = X.w;  // local copy: the stores cannot alias it
+        for (int c = 0; c < 4; ++c) {
+          double* row = plane + Z.idx[c] * nx + X.idx[0];
+          const double az = a * Z.w[c];
+#pragma omp simd
+          for (int l = 0; l < 4; ++l) row[l] += az * wx[l];
+        }
+      } else {
+        for (int c = 0; c < 4; ++c) {
+          double* row = plane + Z.idx[c] * nx;
+          const double az = a * Z.w[c];
+          for (int l = 0; l < 4; ++l) row[X.idx[l]] += az * X.w[l];
+        }
       }
     }
   }
@@ -87,38 +106,49 @@ double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>&
   const auto& X = s.x[o.x][n];
   const auto& Z = s.z[o.z][n];
   const std::size_t nx = s.g.nx;
-  double sum = 0.0;
+  // Accumulate the 16 rows of four x values first (one 4-wide update per row when the x stencil
+  // is not split by the seam), then weight by the x kernel.
+  std::array<double, 4> acc{0.0, 0.0, 0.0, 0.0};
+  const bool contiguous = X.idx[3] == X.idx[0] + 3;
   for (int m = 0; m < 4; ++m) {
     const double* plane = field.data() + s.g.plane() * (Y.i0 + m);
-    double sm = 0.0;
     for (int c = 0; c < 4; ++c) {
       const double* row = plane + Z.idx[c] * nx;
-      const double sx = row[X.idx[0]] * X.w[0] + row[X.idx[1]] * X.w[1] +
-                        row[X.idx[2]] * X.w[2] + row[X.idx[3]] * X.w[3];
-      sm += Z.w[c] * sx;
+      const double wyz = Y.w[m] * Z.w[c];
+      if (contiguous) {
+        row += X.idx[0];
+#pragma omp simd
+        for (int l = 0; l < 4; ++l) acc[l] += wyz * row[l];
+      } else {
+        for (int l = 0; l < 4; ++l) acc[l] += wyz * row[X.idx[l]];
+      }
     }
-    sum += Y.w[m] * sm;
   }
-  return sum;
+  return acc[0] * X.w[0] + acc[1] * X.w[1] + acc[2] * X.w[2] + acc[3] * X.w[3];
 }
 
 }  // namespace
 
-DeltaStencils::DeltaStencils(const Grid& grid, const Points& X, Kernel k)
-    : g(grid), kernel(k), n(static_cast<int>(X.size())) {
-  const double dx = g.dx(), dy = g.dy(), dz = g.dz();
-  // Checked serially so that the message names the first offending node.
-  for (int i = 0; i < n; ++i) {
+DeltaStencils::DeltaStencils(const Grid& grid, const Points& X, Kernel k) { assign(grid, X, k); }
+
+void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k) {
+  const int count = static_cast<int>(X.size());
+  const double dx = grid.dx(), dy = grid.dy(), dz = grid.dz();
+  // Checked serially, before anything changes, so that the message names the first offending node.
+  for (int i = 0; i < count; ++i) {
     if (!X[i].allFinite())
       throw std::runtime_error("front node " + std::to_string(i) + " has a non-finite position");
     const double eta = X[i].y() / dy;
-    if (!(eta >= 2.0 && eta <= g.ny - 2.0)) {
+    if (!(eta >= 2.0 && eta <= grid.ny - 2.0)) {
       std::ostringstream msg;
       msg << "front node at y = " << X[i].y() << " is within two cells of the wall (dy = " << dy
           << ", node " << i << ")";
       throw std::runtime_error(msg.str());
     }
   }
+  g = grid;
+  kernel = k;
+  n = count;
   for (int o = 0; o < 2; ++o) {
     x[o].resize(n);
     y[o].resize(n);
@@ -126,33 +156,32 @@ DeltaStencils::DeltaStencils(const Grid& grid, const Points& X, Kernel k)
   }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    for (int o = 0; o < 2; ++o) {
-      const double off = 0.5 * o;
-      x[o][i] = periodic(X[i].x() / dx - off, g.nx, k);
-      z[o][i] = periodic(X[i].z() / dz - off, g.nz, k);
-      Stencil1D sy = stencil1d(X[i].y() / dy - off, k);
-      // A y-face node exactly 2 dy below the top wall would reach the wall face j = ny with
-      // weight φ(2) = 0: shift the stencil down one point so the wall face is never touched.
-      if (sy.i0 + 3 > g.ny - 1) sy = {sy.i0 - 1, {0.0, sy.w[0], sy.w[1], sy.w[2]}};
-      y[o][i] = sy;
-    }
+    periodic_pair(X[i].x() / dx, g.nx, k, x[0][i], x[1][i]);
+    periodic_pair(X[i].z() / dz, g.nz, k, z[0][i], z[1][i]);
+    auto sy = stencil_pair(X[i].y() / dy, k);
+    // A y-face node exactly 2 dy below the top wall would reach the wall face j = ny with
+    // weight φ(2) = 0: shift the stencil down one point so the wall face is never touched.
+    if (sy[0].i0 + 3 > g.ny - 1) sy[0] = {sy[0].i0 - 1, {0.0, sy[0].w[0], sy[0].w[1], sy[0].w[2]}};
+    y[0][i] = sy[0];
+    y[1][i] = sy[1];
   }
-  // Bucket the nodes by their first y plane (counting sort, stable in node order).
+  // Bucket the nodes by their first y plane: counting sort, stable in node order.
   for (int o = 0; o < 2; ++o) {
-    start[o].assign(g.ny + 2, 0);
-    for (int i = 0; i < n; ++i) ++start[o][y[o][i].i0 + 1];
-    for (int b = 0; b <= g.ny; ++b) start[o][b + 1] += start[o][b];
-    order[o].resize(n);
-    std::vector<int> fill(start[o].begin(), start[o].end() - 1);
-    for (int i = 0; i < n; ++i) order[o][fill[y[o][i].i0]++] = i;
-    if (n > 0) {
-      const auto [lo, hi] = std::minmax_element(y[o].begin(), y[o].end(),
-                                                [](const Stencil1D& a, const Stencil1D& b) {
-                                                  return a.i0 < b.i0;
-                                                });
-      jlo[o] = lo->i0;
-      jhi[o] = hi->i0 + 3;
+    auto& st = start[o];
+    st.assign(g.ny + 2, 0);
+    jlo[o] = g.ny;
+    jhi[o] = -1;
+    for (int i = 0; i < n; ++i) {
+      const int b = y[o][i].i0;
+      ++st[b + 1];
+      jlo[o] = std::min(jlo[o], b);
+      jhi[o] = std::max(jhi[o], b + 3);
     }
+    for (int b = 0; b <= g.ny; ++b) st[b + 1] += st[b];
+    order[o].resize(n);
+    for (int i = 0; i < n; ++i) order[o][st[y[o][i].i0]++] = i;  // st[b] ends at bucket b's end
+    for (int b = g.ny; b > 0; --b) st[b] = st[b - 1];
+    st[0] = 0;
   }
 }
 

@@ -24,15 +24,16 @@ namespace caps::ft {
 enum class Loc { Centre, XFace, YFace, ZFace };
 
 // Kernel weights of a set of nodes, computed once and reusable for several transfers at the same
-// positions (e.g. the indicator and the force at one time level). Read-only after construction.
+// positions (e.g. the indicator and the force at one time level). Keep one object and assign()
+// new positions each step: its storage (≈ 270 bytes a node) is then reused, not re-allocated.
 struct DeltaStencils {
   // Periodic direction: wrapped indices of the four points and their weights.
   struct Periodic {
     std::array<int, 4> idx;
     std::array<double, 4> w;
   };
-  Grid g;
-  Kernel kernel;
+  Grid g{};
+  Kernel kernel = Kernel::Cosine4;
   int n = 0;  // number of nodes
   // Index [0]: stencil of face positions (i dx), [1]: of cell-centre positions ((i+½) dx).
   std::vector<Periodic> x[2], z[2];
@@ -41,8 +42,11 @@ struct DeltaStencils {
   std::vector<int> order[2], start[2];
   int jlo[2] = {0, 0}, jhi[2] = {-1, -1};  // planes touched (inclusive), per y offset
 
-  // Throws std::runtime_error if a node is non-finite or within 2 dy of a wall.
+  DeltaStencils() = default;
+  // Both throw std::runtime_error if a node is non-finite or within 2 dy of a wall (and then
+  // leave the object unchanged).
   DeltaStencils(const Grid& grid, const Points& X, Kernel k = Kernel::Cosine4);
+  void assign(const Grid& grid, const Points& X, Kernel k = Kernel::Cosine4);
 };
 
 // Velocity (vector on the faces: u on x-faces, v on y-faces, w on z-faces).

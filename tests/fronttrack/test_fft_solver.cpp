@@ -166,7 +166,9 @@ void check_against_cholmod(const Grid& g, Kind kind, double a, double b, double 
   Field Aphi(g, solver.planes());
   solver.apply(a, b, phi, Aphi, gb, gt);
   EXPECT_LE(max_diff(Aphi, f) / max_abs(f.data), 1e-12) << "residual";
-  if (zero_mean) EXPECT_NEAR(mean(phi), 0.0, 1e-14 * max_abs(phi.data));
+  if (zero_mean) {
+    EXPECT_NEAR(mean(phi), 0.0, 1e-14 * max_abs(phi.data));
+  }
 }
 
 }  // namespace
@@ -196,11 +198,15 @@ TEST(FftSolverCholmod, FaceDirichlet) {
 TEST(FftSolverCholmod, OddSizesAndSinglePlaneInZ) {
   const Grid odd{7, 5, 5, 1.1, 0.8, 0.6};
   const Grid flat{10, 6, 1, 1.0, 0.5, 0.1};
-  for (const Grid& g : {odd, flat}) {
+  const Grid thin{6, 2, 4, 1.0, 0.2, 0.7};  // v: a single unknown plane
+  for (const Grid& g : {odd, flat, thin}) {
     check_against_cholmod(g, kPressure, 0.0, -1.0, 0, 0, 7);
     check_against_cholmod(g, kCellDirichlet, 2.0, 0.1, -0.4, 0.9, 8);
     check_against_cholmod(g, kFace, 2.0, 0.1, 0, 0, 9);
   }
+  const Grid one{6, 1, 4, 1.0, 0.1, 0.7};  // one cell across: both ghost rules on one row
+  check_against_cholmod(one, kPressure, 0.0, -1.0, 0, 0, 10);
+  check_against_cholmod(one, kCellDirichlet, 2.0, 0.1, -0.4, 0.9, 11);
 }
 
 namespace {
@@ -209,7 +215,10 @@ namespace {
 double manufactured_error(Kind kind, int r) {
   const Grid g{16 << r, 12 << r, 8 << r, 2.0, 1.0, 1.5};
   const double kx = 2 * kPi / g.Lx, ky = kPi / g.Ly, kz = 2 * kPi / g.Lz;
-  double a, b, gb = 0.0, gt = 0.0;
+  const bool neumann = kind.bc == Bc::Neumann;
+  const double a = neumann ? 0.0 : 1.0, b = neumann ? -1.0 : 0.05;
+  const double gb = kind.loc == Location::CellY && !neumann ? 0.4 : 0.0;
+  const double gt = kind.loc == Location::CellY && !neumann ? -0.7 : 0.0;
   Field f(g, planes_of(g, kind.loc)), exact(g, planes_of(g, kind.loc));
   const int j0 = kind.loc == Location::CellY ? 0 : 1;
   for (int j = j0; j < g.ny; ++j)
@@ -218,17 +227,14 @@ double manufactured_error(Kind kind, int r) {
         const double x = (i + 0.5) * g.dx(), z = (k + 0.5) * g.dz();
         const double y = kind.loc == Location::CellY ? (j + 0.5) * g.dy() : j * g.dy();
         double phi, lap;
-        if (kind.bc == Bc::Neumann) {  // ∂φ/∂y = 0 at both walls, zero mean
-          a = 0.0, b = -1.0;
+        if (neumann) {  // ∂φ/∂y = 0 at both walls, zero mean
           phi = std::cos(kx * x) * std::cos(ky * y) * std::sin(kz * z);
           lap = -(kx * kx + ky * ky + kz * kz) * phi;
-        } else if (kind.loc == Location::CellY) {  // wall values 0.4 and −0.7
-          a = 1.0, b = 0.05, gb = 0.4, gt = -0.7;
+        } else if (kind.loc == Location::CellY) {  // wall values gb and gt
           const double s = std::sin(ky * y), wave = std::cos(kx * x) * std::cos(kz * z);
           phi = gb + (gt - gb) * y / g.Ly + s * wave + 0.5 * s;
           lap = -(kx * kx + ky * ky + kz * kz) * s * wave - 0.5 * ky * ky * s;
         } else {  // zero at the walls
-          a = 1.0, b = 0.05;
           const double s2 = std::sin(2 * ky * y), s = std::sin(ky * y);
           const double wave = std::cos(kx * x) * std::cos(kz * z);
           phi = s2 * wave + 0.5 * s;

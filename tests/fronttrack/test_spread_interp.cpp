@@ -109,11 +109,28 @@ TEST(DeltaKernel, StencilCoversTheSupport) {
       const double phi = kernel_phi(xi - j);
       all += phi;
       moment += (xi - j) * phi;
-      if (j < s.i0 || j > s.i0 + 3) EXPECT_EQ(phi, 0.0) << "xi = " << xi << ", j = " << j;
+      if (j < s.i0 || j > s.i0 + 3) {
+        EXPECT_EQ(phi, 0.0) << "xi = " << xi << ", j = " << j;
+      }
     }
     EXPECT_NEAR(all, 1.0, 1e-15);
     EXPECT_NEAR(moment, first_moment(xi - std::floor(xi), Kernel::Cosine4), 1e-14);
   }
+}
+
+TEST(DeltaKernel, StencilPairMatchesSeparateStencils) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uxi(-5.0, 5.0);
+  for (Kernel k : kKernels)
+    for (int t = 0; t < 1000; ++t) {
+      const double xi = t < 4 ? 0.5 * t : uxi(rng);  // include the exact switch points
+      const auto pair = stencil_pair(xi, k);
+      for (int o = 0; o < 2; ++o) {
+        const Stencil1D one = stencil1d(xi - 0.5 * o, k);
+        ASSERT_EQ(pair[o].i0, one.i0) << "xi = " << xi;
+        for (int m = 0; m < 4; ++m) EXPECT_NEAR(pair[o].w[m], one.w[m], 1e-15) << "xi = " << xi;
+      }
+    }
 }
 
 TEST(DeltaKernel, PeskinFirstMomentVanishes) {

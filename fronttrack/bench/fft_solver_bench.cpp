@@ -1,0 +1,100 @@
+// FFT direct solver at production size (96 × 96 × 48), against the floor it cannot beat: a bare
+// FFTW r2c + c2r of every y plane with the same plan type and the same OpenMP split over planes.
+// The argument is the OpenMP thread count.
+#include <benchmark/benchmark.h>
+#include <fftw3.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "fft_solver.hpp"
+
+using namespace caps::ft;
+
+namespace {
+
+const Grid kGrid{96, 96, 48, 8.0, 4.0, 4.0};
+
+Field random_rhs(Location loc, bool zero_mean) {
+  Field f(kGrid, planes_of(kGrid, loc));
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& x : f.data) x = u(rng);
+  if (zero_mean) {
+    double s = 0.0;
+    for (double x : f.data) s += x;
+    for (double& x : f.data) x -= s / static_cast<double>(f.data.size());
+  }
+  return f;
+}
+
+void run_solver(benchmark::State& state, Location loc, Bc bc, double a, double b) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  FftSolver solver(kGrid, loc, bc, Planning::Measure);
+  const Field f = random_rhs(loc, bc == Bc::Neumann);
+  Field phi(kGrid, solver.planes());
+  solver.solve(a, b, f, phi);  // factorisation is cached from here on
+  for (auto _ : state) {
+    solver.solve(a, b, f, phi, 0.0, 1.0);
+    benchmark::DoNotOptimize(phi.data.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_PoissonSolve(benchmark::State& state) {
+  run_solver(state, Location::CellY, Bc::Neumann, 0.0, -1.0);
+}
+void BM_HelmholtzCellSolve(benchmark::State& state) {
+  run_solver(state, Location::CellY, Bc::Dirichlet, 1.0, 0.01);
+}
+void BM_HelmholtzFaceSolve(benchmark::State& state) {
+  run_solver(state, Location::FaceY, Bc::Dirichlet, 1.0, 0.01);
+}
+
+void BM_BareFftwRoundTrip(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const int nx = kGrid.nx, ny = kGrid.ny, nz = kGrid.nz;
+  const std::size_t pl = kGrid.plane(), ps = static_cast<std::size_t>(nz) * (nx / 2 + 1);
+  const Field f = random_rhs(Location::CellY, false);
+  Field out(kGrid, ny);
+  auto* spec = static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * ps * ny));
+  auto* scratch = static_cast<double*>(fftw_malloc(sizeof(double) * pl));
+  fftw_plan r2c = fftw_plan_dft_r2c_2d(nz, nx, scratch, spec, FFTW_MEASURE);
+  fftw_plan c2r = fftw_plan_dft_c2r_2d(nz, nx, spec, scratch, FFTW_MEASURE);
+  for (auto _ : state) {
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+      for (int j = 0; j < ny; ++j)
+        fftw_execute_dft_r2c(r2c, const_cast<double*>(f.data.data() + j * pl), spec + j * ps);
+#pragma omp for schedule(static)
+      for (int j = 0; j < ny; ++j) fftw_execute_dft_c2r(c2r, spec + j * ps, out.data.data() + j * pl);
+    }
+    benchmark::DoNotOptimize(out.data.data());
+    benchmark::ClobberMemory();
+  }
+  fftw_destroy_plan(r2c);
+  fftw_destroy_plan(c2r);
+  fftw_free(scratch);
+  fftw_free(spec);
+}
+
+}  // namespace
+
+// On a shared machine the minimum over repetitions is the meaningful figure:
+//   bench_fft_solver --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+void setup(benchmark::internal::Benchmark* b) {
+  b->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+  b->ComputeStatistics("min", [](const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+  });
+}
+
+BENCHMARK(BM_BareFftwRoundTrip)->Apply(setup);
+BENCHMARK(BM_PoissonSolve)->Apply(setup);
+BENCHMARK(BM_HelmholtzCellSolve)->Apply(setup);
+BENCHMARK(BM_HelmholtzFaceSolve)->Apply(setup);
+
+BENCHMARK_MAIN();
