@@ -11,7 +11,11 @@
 #include "front_solver.hpp"
 #include "io/case_file.hpp"
 #include "io/diagnostics_read.hpp"
+#include "membrane/drop_tension.hpp"
+#include "mesh/icosphere.hpp"
+#include "operators.hpp"
 #include "run.hpp"
+#include "spread_interp.hpp"
 
 using namespace caps;
 
@@ -72,4 +76,30 @@ TEST(FrontSolver, ResumeReproducesUninterruptedRun) {
   for (const char* k : {"t", "yc", "D", "phi", "vy", "v_slip"})
     for (std::size_t i = 0; i < a.samples(); ++i) EXPECT_EQ(a.at(k)[i], b.at(k)[i]) << k << " row " << i;
   std::filesystem::remove_all(dir);
+}
+
+TEST(FrontSolver, DropAtRestHasSmallSpuriousCurrents) {
+  // A spherical drop (σ = 1) in fluid at rest: the surface tension is balanced by a pressure
+  // jump, so any velocity is a discretisation artefact of the smeared force. With the front
+  // moving, the currents must stay a small fraction of the capillary velocity σ/μ and not grow.
+  const ft::Grid g{24, 24, 24, 4.0, 4.0, 4.0};
+  ft::FlowSolver fs(g, {0.05, 1.0, 0.0});
+  const SurfaceMesh m = icosphere(3, 1.0, Vec3(2, 2, 2));
+  const DropTension drop(m, 1.0);
+  Points X = m.x, F, U;
+  ft::Velocity f(g);
+  double u_early = 0, u_late = 0;
+  for (int s = 0; s < 60; ++s) {
+    drop.forces(X, F);
+    for (ft::Field* c : {&f.u, &f.v, &f.w}) std::fill(c->data.begin(), c->data.end(), 0.0);
+    ft::spread(g, X, F, f);
+    fs.step(0.01, f);
+    ft::interpolate(g, fs.u, X, U);
+    for (std::size_t n = 0; n < X.size(); ++n) X[n] += 0.01 * U[n];
+    (s < 30 ? u_early : u_late) = std::max(s < 30 ? u_early : u_late, ft::max_speed(fs.u));
+  }
+  std::printf("spurious currents: max |u| = %.3e (steps 0-29), %.3e (steps 30-59), in units of σ/μ\n",
+              u_early, u_late);
+  EXPECT_LT(u_late, 1e-2);
+  EXPECT_LE(u_late, 1.1 * u_early);
 }
