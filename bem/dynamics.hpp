@@ -41,6 +41,8 @@ void heun_step(const Dynamics& d, Points& x, double dt, Evaluation& e, bool hold
 // Automatic step: the membrane's explicit limit dt ∝ μ ℓ_min / G_s (= ε ℓ_min/γ̇ in code units,
 // σ_s for drops), times kStabilityCoefficient, and at most 0.02/γ̇ for the shear itself.
 double automatic_dt(const Case& c, double min_edge);
+// Measured (capsule, level 3, ε = 0.05 and 0.1): 1.6 × this step is stable for 400 steps and
+// 1.7 × fails near step 155, so 1.0 keeps a 40% margin.
 inline constexpr double kStabilityCoefficient = 1.0;
 
 // Tangential mesh relaxation rate of drops, in units of γ̇ (common/mesh/mesh_upkeep.hpp).
