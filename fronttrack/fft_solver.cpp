@@ -123,29 +123,96 @@ void apply_operator(Location loc, Bc bc, double a, double b, const Field& phi, F
   }
 }
 
+// c − a·b with a single rounding where the hardware has FMA. Written out so that every code path
+// below (vector body, scalar remainder, any thread partition) rounds identically whatever the
+// compiler's contraction choices.
+inline double fnma(double a, double b, double c) {
+#ifdef __FMA__
+  return std::fma(-a, b, c);
+#else
+  return c - a * b;
+#endif
+}
+
+namespace {
+
+// The y-sweep kernels, on modes [m0, m1) of planes stored as interleaved re/im; ip is one plane
+// of (inverse) pivots, shared by re and im.
+void sweep_scale(double* __restrict x, const double* __restrict ip, std::size_t m0,
+                 std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    x[2 * m] *= ip[m];
+    x[2 * m + 1] *= ip[m];
+  }
+}
+// x ← (x − l·xn)·ip: one elimination step against the already eliminated neighbour xn.
+void sweep_elim(double* __restrict x, const double* __restrict xn, const double* __restrict ip,
+                double l, std::size_t m0, std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    x[2 * m] = fnma(l, xn[2 * m], x[2 * m]) * ip[m];
+    x[2 * m + 1] = fnma(l, xn[2 * m + 1], x[2 * m + 1]) * ip[m];
+  }
+}
+// out ← y − (l·ip)·xn: one back-substitution step (out may be y).
+void sweep_back(double* out, const double* y, const double* __restrict xn,
+                const double* __restrict ip, double l, std::size_t m0, std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    const double c = l * ip[m];
+    out[2 * m] = fnma(c, xn[2 * m], y[2 * m]);
+    out[2 * m + 1] = fnma(c, xn[2 * m + 1], y[2 * m + 1]);
+  }
+}
+// out ← (r − l·lo − l·hi)·w: the middle row, where the two eliminations meet (lo, hi may be null).
+void sweep_middle(double* __restrict out, const double* __restrict r, const double* __restrict lo,
+                  const double* __restrict hi, const double* __restrict w, double l,
+                  std::size_t m0, std::size_t m1) {
+  for (std::size_t k = 2 * m0; k < 2 * m1; ++k) {
+    double v = r[k];
+    if (lo) v = fnma(l, lo[k], v);
+    if (hi) v = fnma(l, hi[k], v);
+    out[k] = v * w[k / 2];
+  }
+}
+
+}  // namespace
+
 // Spectral layout: n planes (the unknown y planes), each nz × nxh complex modes
 // (m = kz·nxh + kx, FFTW's r2c order) padded to a stride of ps modes so that every plane has the
 // same FFTW alignment. The y sweeps run over j with the modes contiguous in the inner loop.
+//
+// The y systems are solved by a two-ended ("twisted") Thomas factorisation: forward elimination
+// from the bottom wall up to the middle plane k and from the top wall down to it, the middle row
+// solved, then back substitution outwards. Its two halves are independent, so with two threads
+// each one owns half of the planes and does the FFT, elimination, back substitution and inverse
+// FFT of each of its planes while it is in its own cache; only the planes next to k are shared.
+// With three or more threads, the planes are split for the FFTs and the modes for the sweeps.
+// The per-mode arithmetic is the same in every schedule, so results do not depend on it.
 struct FftSolver::Impl {
   Grid g;
   Location loc;
   Bc bc;
   int n = 0;   // unknown y planes: ny (CellY) or ny − 1 (FaceY)
   int j0 = 0;  // field plane of the first unknown
+  int k = 0;   // middle plane of the two-ended elimination
   int nxh = 0;
   std::size_t nm = 0;  // Fourier modes per plane
   std::size_t ps = 0;  // padded plane stride of the spectral buffer, in complex numbers
   unsigned flags = 0;
-  FftwArray<fftw_complex> spec;
+  FftwArray<fftw_complex> spec;  // n planes
+  // Per half (lower, upper): x_k, and x_{k∓1}, kept out of place so that neither half
+  // overwrites a plane the other half still reads.
+  FftwArray<fftw_complex> xmid[2], xnext[2];
   FftwArray<double> scratch;  // one real plane, for planning
   int real_align = 0;
   Plan r2c, c2r, r2c_u, c2r_u;  // aligned plans; unaligned ones made when first needed
   std::vector<double> lam;      // x–z eigenvalue of every mode
+  // The (0,0) mode, solved on its own: it alone sees the wall values and the mean projection.
+  std::vector<double> raw00, sol00[2];  // its rhs and solution, re/im per plane
 
   struct Factor {
     double a = 0.0, b = 0.0;
     double l = 0.0;          // scaled off-diagonal
-    std::vector<double> ip;  // scaled inverse pivots, n × nm
+    std::vector<double> ip;  // n × nm: inverse pivots (j ≠ k), inverse middle pivot (j = k)
     bool singular = false;   // (0,0) mode pinned (Neumann, a = 0)
   };
   std::list<Factor> cache;
@@ -157,12 +224,17 @@ struct FftSolver::Impl {
         bc(b),
         n(l == Location::CellY ? grid.ny : grid.ny - 1),
         j0(l == Location::CellY ? 0 : 1),
+        k(std::max(n - 1, 0) / 2),
         nxh(grid.nx / 2 + 1),
         nm(static_cast<std::size_t>(grid.nz) * nxh),
         ps((nm + 3) / 4 * 4),  // 64-byte plane stride
         flags(planning == Planning::Measure ? FFTW_MEASURE : FFTW_ESTIMATE),
         spec(ps * std::max(n, 1)),
-        scratch(grid.plane()) {}
+        xmid{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
+        xnext{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
+        scratch(grid.plane()),
+        raw00(2 * std::max(n, 1)),
+        sol00{std::vector<double>(2 * std::max(n, 1)), std::vector<double>(2 * std::max(n, 1))} {}
 
   void make_unaligned(Plan& pr, Plan& pc) const {
     std::lock_guard lock(planner_mutex());
@@ -175,6 +247,8 @@ struct FftSolver::Impl {
   }
 
   const Factor& factor(double a, double b);
+  void solve_mode00(const Factor& f, double wall_bottom, double wall_top,
+                    std::vector<double>& x) const;
 };
 
 const FftSolver::Impl::Factor& FftSolver::Impl::factor(double a, double b) {
@@ -201,32 +275,73 @@ const FftSolver::Impl::Factor& FftSolver::Impl::factor(double a, double b) {
   f.ip.resize(static_cast<std::size_t>(n) * nm);
   f.singular = loc == Location::CellY && bc == Bc::Neumann && a == 0.0;
   const double l2 = f.l * f.l;
-  // j outer, modes inner: the pivot recurrence is serial in j but independent across modes, so
-  // the inner loop vectorises.
+  auto IP = [&](int j) { return f.ip.data() + static_cast<std::size_t>(j) * nm; };
+  // j outer, modes inner: the pivot recurrences are serial in j but independent across modes.
 #pragma omp parallel
   {
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
     const std::size_t chunk = (nm + nt - 1) / nt;
     const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
-    for (int j = 0; j < n; ++j) {
+    auto diag = [&](int j, std::size_t m) {
       // End rows carry the ghost rule (both ends at once when n = 1).
-      const double shift = (j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0);
-      double* __restrict ip = f.ip.data() + static_cast<std::size_t>(j) * nm;
-      const double* __restrict prev = j == 0 ? ip : ip - nm;
-      for (std::size_t m = m0; m < m1; ++m) {
-        const double d = (a - b * lam[m] + 2.0 * cy + shift) * N;
-        const double piv = j == 0 ? d : d - l2 * prev[m];
-        ip[m] = 1.0 / piv;
-      }
+      const double shift = 2.0 * cy + (j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0);
+      return (fnma(b, lam[m], a) + shift) * N;
+    };
+    for (int j = 0; j < k; ++j)  // from the bottom: p_j = D_j − l²/p_{j−1}
+      for (std::size_t m = m0; m < m1; ++m)
+        IP(j)[m] = 1.0 / (j == 0 ? diag(j, m) : fnma(l2, IP(j - 1)[m], diag(j, m)));
+    for (int j = n - 1; j > k; --j)  // from the top: q_j = D_j − l²/q_{j+1}
+      for (std::size_t m = m0; m < m1; ++m)
+        IP(j)[m] = 1.0 / (j == n - 1 ? diag(j, m) : fnma(l2, IP(j + 1)[m], diag(j, m)));
+    for (std::size_t m = m0; m < m1; ++m) {  // middle: D_k − l²/p_{k−1} − l²/q_{k+1}
+      double d = diag(k, m);
+      if (k > 0) d = fnma(l2, IP(k - 1)[m], d);
+      if (k < n - 1) d = fnma(l2, IP(k + 1)[m], d);
+      IP(k)[m] = 1.0 / d;
     }
   }
-  // The singular (0,0) mode: pin x_{n−1} = 0; its compatible last equation is then implied.
-  if (f.singular) f.ip[static_cast<std::size_t>(n - 1) * nm] = 0.0;
+  // The singular (0,0) mode: pin x_k = 0; the remaining equations then fix the rest, and the
+  // redundant one holds because the rhs has zero mean.
+  if (f.singular) IP(k)[0] = 0.0;
   if (!std::all_of(f.ip.begin(), f.ip.end(), [](double v) { return std::isfinite(v); }))
     throw std::runtime_error("fft_solver: zero pivot in the y sweep (a, b not definite?)");
   f.a = a;
   f.b = b;
   return f;
+}
+
+// The (0,0) y line: the same two-ended elimination on one mode, with the wall terms moved to the
+// rhs and, when singular, the mean of the rhs projected out and the mean of the solution removed.
+void FftSolver::Impl::solve_mode00(const Factor& f, double wall_bottom, double wall_top,
+                                   std::vector<double>& x) const {
+  const double l = f.l;
+  auto ip = [&](int j) { return f.ip[static_cast<std::size_t>(j) * nm]; };
+  for (int c = 0; c < 2; ++c) {  // re, im
+    auto X = [&](int j) -> double& { return x[2 * j + c]; };
+    for (int j = 0; j < n; ++j) X(j) = raw00[2 * j + c];
+    if (c == 0) {
+      X(0) += wall_bottom;
+      X(n - 1) += wall_top;
+    }
+    if (f.singular) {
+      double sum = 0.0;
+      for (int j = 0; j < n; ++j) sum += X(j);
+      for (int j = 0; j < n; ++j) X(j) -= sum / n;
+    }
+    for (int j = 0; j < k; ++j) X(j) = (j == 0 ? X(j) : fnma(l, X(j - 1), X(j))) * ip(j);
+    for (int j = n - 1; j > k; --j) X(j) = (j == n - 1 ? X(j) : fnma(l, X(j + 1), X(j))) * ip(j);
+    double v = X(k);
+    if (k > 0) v = fnma(l, X(k - 1), v);
+    if (k < n - 1) v = fnma(l, X(k + 1), v);
+    X(k) = v * ip(k);
+    for (int j = k - 1; j >= 0; --j) X(j) = fnma(l * ip(j), X(j + 1), X(j));
+    for (int j = k + 1; j < n; ++j) X(j) = fnma(l * ip(j), X(j - 1), X(j));
+    if (f.singular) {
+      double sum = 0.0;
+      for (int j = 0; j < n; ++j) sum += X(j);
+      for (int j = 0; j < n; ++j) X(j) -= sum / n;
+    }
+  }
 }
 
 namespace {
@@ -305,82 +420,120 @@ void FftSolver::solve(double a, double b, const Field& f, Field& phi, double g_b
   const fftw_plan pr = in_ok ? s.r2c.p : s.r2c_u.p;
   const fftw_plan pc = out_ok ? s.c2r.p : s.c2r_u.p;
 
-  const int n = s.n;
-  const std::size_t nm = s.nm, ps = s.ps;
-  double* X = reinterpret_cast<double*>(s.spec.p);  // re/im interleaved, plane stride 2·ps
-  const std::size_t xs = 2 * ps;
+  const int n = s.n, k = s.k;
+  const std::size_t nm = s.nm;
   const double l = fac.l;
-  const double* IP = fac.ip.data();
-  const double N = static_cast<double>(g.nx) * g.nz;
-  const double wall = 2.0 * b / (g.dy() * g.dy()) * N;  // ghost term moved to the rhs
+  // Ghost terms of the (0,0) mode moved to the rhs (uniform wall values), in FFT units.
   const bool dirichlet_cell = s.loc == Location::CellY && s.bc == Bc::Dirichlet;
+  const double wall = dirichlet_cell ? 2.0 * b / (g.dy() * g.dy()) * pl : 0.0;
+
+  auto X = [&](int j) { return reinterpret_cast<double*>(s.spec.p + j * s.ps); };
+  auto IP = [&](int j) { return fac.ip.data() + static_cast<std::size_t>(j) * nm; };
+  auto mid = [&](int h) { return reinterpret_cast<double*>(s.xmid[h].p); };
+  auto next = [&](int h) { return reinterpret_cast<double*>(s.xnext[h].p); };
+  auto forward = [&](int j) {
+    fftw_execute_dft_r2c(pr, const_cast<double*>(F + static_cast<std::size_t>(s.j0 + j) * pl),
+                         s.spec.p + j * s.ps);
+    s.raw00[2 * j] = X(j)[0];
+    s.raw00[2 * j + 1] = X(j)[1];
+  };
+  // Inverse FFT of plane j from src, with its (0,0) mode from the separate line solve.
+  auto inverse = [&](int j, double* src, const std::vector<double>& sol) {
+    src[0] = sol[2 * j];
+    src[1] = sol[2 * j + 1];
+    fftw_execute_dft_c2r(pc, reinterpret_cast<fftw_complex*>(src),
+                         P + static_cast<std::size_t>(s.j0 + j) * pl);
+  };
+  auto eliminate_lower = [&](int j, std::size_t m0, std::size_t m1) {
+    if (j == 0)
+      sweep_scale(X(j), IP(j), m0, m1);
+    else
+      sweep_elim(X(j), X(j - 1), IP(j), l, m0, m1);
+  };
+  auto eliminate_upper = [&](int j, std::size_t m0, std::size_t m1) {
+    if (j == n - 1)
+      sweep_scale(X(j), IP(j), m0, m1);
+    else
+      sweep_elim(X(j), X(j + 1), IP(j), l, m0, m1);
+  };
+  auto middle = [&](double* out, std::size_t m0, std::size_t m1) {
+    sweep_middle(out, X(k), k > 0 ? X(k - 1) : nullptr, k < n - 1 ? X(k + 1) : nullptr, IP(k), l,
+                 m0, m1);
+  };
+  // Back substitution of one half from x_k (in xk); x_{k∓1} goes to xn. With `invert`, each
+  // plane is transformed back as soon as the plane after it no longer needs it.
+  auto back_lower = [&](const double* xk, double* xn, std::size_t m0, std::size_t m1,
+                        const std::vector<double>* invert) {
+    if (k == 0) return;
+    sweep_back(xn, X(k - 1), xk, IP(k - 1), l, m0, m1);
+    double* prev = xn;
+    for (int j = k - 2; j >= 0; --j) {
+      sweep_back(X(j), X(j), prev, IP(j), l, m0, m1);
+      if (invert) inverse(j + 1, prev, *invert);
+      prev = X(j);
+    }
+    if (invert) inverse(0, prev, *invert);
+  };
+  auto back_upper = [&](const double* xk, double* xn, std::size_t m0, std::size_t m1,
+                        const std::vector<double>* invert) {
+    if (k == n - 1) return;
+    sweep_back(xn, X(k + 1), xk, IP(k + 1), l, m0, m1);
+    double* prev = xn;
+    for (int j = k + 2; j < n; ++j) {
+      sweep_back(X(j), X(j), prev, IP(j), l, m0, m1);
+      if (invert) inverse(j - 1, prev, *invert);
+      prev = X(j);
+    }
+    if (invert) inverse(n - 1, prev, *invert);
+  };
 
 #pragma omp parallel
   {
-#pragma omp for schedule(static)
-    for (int p = 0; p < n; ++p)
-      fftw_execute_dft_r2c(pr, const_cast<double*>(F + static_cast<std::size_t>(s.j0 + p) * pl),
-                           s.spec.p + p * ps);
-
-    // Contiguous block of modes per thread, a multiple of 8 so blocks do not share cache lines.
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-    const std::size_t chunk = ((nm + nt - 1) / nt + 7) / 8 * 8;
-    const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
-
-    if (m0 == 0 && m1 > 0) {
-      // Only the (0,0) mode sees the uniform wall values and the mean projection.
-      if (dirichlet_cell) {
-        X[0] += wall * g_bottom;
-        X[(n - 1) * xs] += wall * g_top;
-      }
-      if (fac.singular) {
-        double sum = 0.0;
-        for (int j = 0; j < n; ++j) sum += X[j * xs];
-        const double mean = sum / n;
-        for (int j = 0; j < n; ++j) X[j * xs] -= mean;
-      }
-    }
-    if (m0 < m1) {
-      // Forward elimination: x_j ← (rhs_j − l x_{j−1}) / pivot_j.
-      {
-        double* x = X;
-        const double* ip = IP;
-        for (std::size_t m = m0; m < m1; ++m) {
-          x[2 * m] *= ip[m];
-          x[2 * m + 1] *= ip[m];
+    if (nt <= 2) {
+      // Halves: thread 0 the planes 0..k, thread 1 (or thread 0 again) the planes k+1..n−1.
+      if (t == 0)
+        for (int j = 0; j <= k; ++j) {
+          forward(j);
+          if (j < k) eliminate_lower(j, 0, nm);
         }
-      }
-      for (int j = 1; j < n; ++j) {
-        double* __restrict x = X + j * xs;
-        const double* __restrict xp = x - xs;
-        const double* __restrict ip = IP + j * nm;
-        for (std::size_t m = m0; m < m1; ++m) {
-          x[2 * m] = (x[2 * m] - l * xp[2 * m]) * ip[m];
-          x[2 * m + 1] = (x[2 * m + 1] - l * xp[2 * m + 1]) * ip[m];
+      if (t == nt - 1)
+        for (int j = n - 1; j > k; --j) {
+          forward(j);
+          eliminate_upper(j, 0, nm);
         }
+#pragma omp barrier
+      // Each half solves the middle row and the (0,0) line itself, into its own buffers: the
+      // duplicated work is one plane, and no second barrier is needed.
+      const int h = t;
+      s.solve_mode00(fac, wall * g_bottom, wall * g_top, s.sol00[h]);
+      middle(mid(h), 0, nm);
+      if (t == nt - 1) back_upper(mid(h), next(1), 0, nm, &s.sol00[h]);
+      if (t == 0) {
+        back_lower(mid(h), next(0), 0, nm, &s.sol00[h]);
+        inverse(k, mid(h), s.sol00[h]);
       }
-      // Back substitution: x_j ← x_j − (l / pivot_j) x_{j+1}.
-      for (int j = n - 2; j >= 0; --j) {
-        double* __restrict x = X + j * xs;
-        const double* __restrict xn = x + xs;
-        const double* __restrict ip = IP + j * nm;
-        for (std::size_t m = m0; m < m1; ++m) {
-          const double c = l * ip[m];
-          x[2 * m] -= c * xn[2 * m];
-          x[2 * m + 1] -= c * xn[2 * m + 1];
-        }
+    } else {
+#pragma omp for schedule(static)
+      for (int j = 0; j < n; ++j) forward(j);
+#pragma omp single nowait
+      s.solve_mode00(fac, wall * g_bottom, wall * g_top, s.sol00[0]);
+      // Contiguous block of modes per thread, a multiple of 8 so blocks do not share cache lines.
+      const std::size_t chunk = ((nm + nt - 1) / nt + 7) / 8 * 8;
+      const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
+      if (m0 < m1) {
+        for (int j = 0; j < k; ++j) eliminate_lower(j, m0, m1);
+        for (int j = n - 1; j > k; --j) eliminate_upper(j, m0, m1);
+        middle(mid(0), m0, m1);
+        back_lower(mid(0), next(0), m0, m1, nullptr);
+        back_upper(mid(0), next(1), m0, m1, nullptr);
       }
-    }
-    if (m0 == 0 && m1 > 0 && fac.singular) {
-      double sum = 0.0;
-      for (int j = 0; j < n; ++j) sum += X[j * xs];
-      const double mean = sum / n;
-      for (int j = 0; j < n; ++j) X[j * xs] -= mean;
-    }
 #pragma omp barrier
 #pragma omp for schedule(static)
-    for (int p = 0; p < n; ++p)
-      fftw_execute_dft_c2r(pc, s.spec.p + p * ps, P + static_cast<std::size_t>(s.j0 + p) * pl);
+      for (int j = 0; j < n; ++j)
+        inverse(j, j == k ? mid(0) : j == k - 1 ? next(0) : j == k + 1 ? next(1) : X(j),
+                s.sol00[0]);
+    }
   }
   if (s.loc == Location::FaceY) {
     std::fill(P, P + pl, 0.0);

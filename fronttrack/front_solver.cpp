@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "membrane/make_interface.hpp"
 #include "mesh/mesh_upkeep.hpp"
@@ -43,11 +42,12 @@ FrontSolver::FrontSolver(const Case& c)
 void FrontSolver::step(double dt) {
   const Grid& g = flow_.grid();
   StepTimers& tm = flow_.timers;
+  const double U = flow_.properties().U_top;
   Points U0, Uh, U1, F, Xh(X.size());
-  std::optional<DeltaStencils> st;
   {
     Stopwatch sw(tm.spread_interp);
-    interpolate(g, flow_.u, X, U0);
+    stencils_.assign(g, X);
+    interpolate(stencils_, flow_.u, U0, U);
   }
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
   {
@@ -57,14 +57,14 @@ void FrontSolver::step(double dt) {
   {
     Stopwatch sw(tm.spread_interp);
     for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
-    st.emplace(g, Xh);
-    spread(*st, F, f_);
-    interpolate(*st, flow_.u, Uh);  // uⁿ at the midpoint positions
+    stencils_.assign(g, Xh);
+    spread(stencils_, F, f_);
+    interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions
   }
   flow_.step(dt, f_);
   {
     Stopwatch sw(tm.spread_interp);
-    interpolate(*st, flow_.u, U1);
+    interpolate(stencils_, flow_.u, U1, U);
   }
   Stopwatch sw(tm.front);
   for (std::size_t n = 0; n < X.size(); ++n) Uh[n] = 0.5 * (Uh[n] + U1[n]);
@@ -81,7 +81,7 @@ void FrontSolver::step(double dt) {
 
 void FrontSolver::sample_state(Points& F, Points& U) const {
   force_->forces(X, F);
-  interpolate(flow_.grid(), flow_.u, X, U);
+  interpolate(DeltaStencils(flow_.grid(), X), flow_.u, U, flow_.properties().U_top);
 }
 
 double FrontSolver::automatic_dt() const {

@@ -10,6 +10,7 @@
 #include "flow_solver.hpp"
 #include "io/case_file.hpp"
 #include "membrane/interface_force.hpp"
+#include "spread_interp.hpp"
 
 namespace caps::ft {
 
@@ -38,6 +39,7 @@ class FrontSolver {
   std::unique_ptr<InterfaceForce> force_;
   FlowSolver flow_;
   Velocity f_;  // body force buffer
+  DeltaStencils stencils_;  // reused each step (no re-allocation)
   double min_edge_;
 };
 

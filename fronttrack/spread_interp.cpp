@@ -127,28 +127,67 @@ double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>&
   return acc[0] * X.w[0] + acc[1] * X.w[1] + acc[2] * X.w[2] + acc[3] * X.w[3];
 }
 
+// Folds a y stencil at the walls by the odd reflection of the no-slip ghost cells. Cell-centred
+// points (faces = false) mirror j ↔ −1 − j and j ↔ 2ny − 1 − j; face points mirror j ↔ −j and
+// j ↔ 2ny − j, and the wall faces themselves (v = 0) are dropped. The folded stencil still spans
+// at most four consecutive points. Returns the weight folded from beyond the top wall.
+double fold_at_walls(Stencil1D& st, int ny, bool faces) {
+  std::array<double, 8> w{};  // points st.i0 − 2 .. st.i0 + 5 after folding
+  const int base = st.i0 - 2;
+  double top = 0.0;
+  int lo = 1 << 30, hi = -(1 << 30);
+  for (int m = 0; m < 4; ++m) {
+    int j = st.i0 + m;
+    double wt = st.w[m];
+    if (wt == 0.0) continue;
+    if (faces ? j <= 0 : j < 0) {
+      if (faces && j == 0) continue;
+      j = faces ? -j : -1 - j;
+      wt = -wt;
+    } else if (faces ? j >= ny : j > ny - 1) {
+      if (faces && j == ny) continue;
+      top += st.w[m];
+      j = faces ? 2 * ny - j : 2 * ny - 1 - j;
+      wt = -wt;
+    }
+    w[j - base] += wt;
+    lo = std::min(lo, j);
+    hi = std::max(hi, j);
+  }
+  if (lo > hi) return top;  // every weight fell on a wall face
+  const int i0 = std::min(lo, std::max(faces ? 1 : 0, hi - 3));
+  Stencil1D out{i0, {0, 0, 0, 0}};
+  for (int j = lo; j <= hi; ++j) out.w[j - i0] = w[j - base];
+  st = out;
+  return top;
+}
+
 }  // namespace
 
-DeltaStencils::DeltaStencils(const Grid& grid, const Points& X, Kernel k) { assign(grid, X, k); }
+DeltaStencils::DeltaStencils(const Grid& grid, const Points& X, Kernel k, WallMode m) {
+  assign(grid, X, k, m);
+}
 
-void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k) {
+void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode m) {
   const int count = static_cast<int>(X.size());
   const double dx = grid.dx(), dy = grid.dy(), dz = grid.dz();
   // Checked serially, before anything changes, so that the message names the first offending node.
   for (int i = 0; i < count; ++i) {
     if (!X[i].allFinite())
       throw std::runtime_error("front node " + std::to_string(i) + " has a non-finite position");
-    const double eta = X[i].y() / dy;
-    if (!(eta >= 2.0 && eta <= grid.ny - 2.0)) {
+    const double eta = X[i].y() / dy, gap = m == WallMode::Mirror ? 0.25 : 2.0;
+    if (!(eta >= gap && eta <= grid.ny - gap)) {
       std::ostringstream msg;
-      msg << "front node at y = " << X[i].y() << " is within two cells of the wall (dy = " << dy
-          << ", node " << i << ")";
+      msg << "front node at y = " << X[i].y() << " is within " << gap
+          << " cells of the wall (dy = " << dy << ", node " << i << ")";
       throw std::runtime_error(msg.str());
     }
   }
   g = grid;
   kernel = k;
+  mode = m;
   n = count;
+  top_ghost.assign(n, 0.0);
   for (int o = 0; o < 2; ++o) {
     x[o].resize(n);
     y[o].resize(n);
@@ -159,9 +198,14 @@ void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k) {
     periodic_pair(X[i].x() / dx, g.nx, k, x[0][i], x[1][i]);
     periodic_pair(X[i].z() / dz, g.nz, k, z[0][i], z[1][i]);
     auto sy = stencil_pair(X[i].y() / dy, k);
+    if (m == WallMode::Mirror) {
+      fold_at_walls(sy[0], g.ny, true);
+      top_ghost[i] = fold_at_walls(sy[1], g.ny, false);
+    }
     // A y-face node exactly 2 dy below the top wall would reach the wall face j = ny with
     // weight φ(2) = 0: shift the stencil down one point so the wall face is never touched.
     if (sy[0].i0 + 3 > g.ny - 1) sy[0] = {sy[0].i0 - 1, {0.0, sy[0].w[0], sy[0].w[1], sy[0].w[2]}};
+    if (sy[1].i0 + 3 > g.ny - 1) sy[1] = {sy[1].i0 - 1, {0.0, sy[1].w[0], sy[1].w[1], sy[1].w[2]}};
     y[0][i] = sy[0];
     y[1][i] = sy[1];
   }
@@ -229,7 +273,7 @@ void spread_component(const DeltaStencils& s, const Points& F, int c, Field& f, 
   spread_one(s, [&F, c](int i) { return F[i][c]; }, f, loc);
 }
 
-void interpolate(const DeltaStencils& s, const Velocity& u, Points& U) {
+void interpolate(const DeltaStencils& s, const Velocity& u, Points& U, double u_top) {
   check_field(s, u.u, Loc::XFace, "interpolate (u)");
   check_field(s, u.v, Loc::YFace, "interpolate (v)");
   check_field(s, u.w, Loc::ZFace, "interpolate (w)");
@@ -237,8 +281,8 @@ void interpolate(const DeltaStencils& s, const Velocity& u, Points& U) {
   U.resize(s.n);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < s.n; ++i)
-    U[i] = Vec3(interp_node(s, ou, u.u.data, i), interp_node(s, ov, u.v.data, i),
-                interp_node(s, ow, u.w.data, i));
+    U[i] = Vec3(interp_node(s, ou, u.u.data, i) + 2.0 * u_top * s.top_ghost[i],
+                interp_node(s, ov, u.v.data, i), interp_node(s, ow, u.w.data, i));
 }
 
 void interpolate_scalar(const DeltaStencils& s, const Field& f, std::vector<double>& q, Loc loc) {

@@ -4,10 +4,15 @@
 //   spread:       f(face) += Σ_n F_n δ_h(x_face − X_n)                (force → force per volume)
 //   interpolate:  U_n = Σ_faces u(face) δ_h(x_face − X_n) dx dy dz
 // The two are adjoint: Σ_faces spread(F)·u dV = Σ_n F_n·interpolate(u)(X_n).
-// Each quantity uses the stencil of its own location (grid.hpp). x and z are periodic. The
-// kernel is not mirrored at the walls: every node must be at least 2 dy from both walls, so the
-// support never reaches them (and the v wall faces j = 0, ny are never touched); a node closer
-// than that is an error (std::runtime_error).
+// Each quantity uses the stencil of its own location (grid.hpp). x and z are periodic.
+// Walls (WallMode::Mirror, the default): within two cells of a wall the kernel's support is
+// folded back by the odd reflection that the no-slip ghost cells use (u_{−1−m} = 2u_wall − u_m
+// for cell-centred u, w; v_{−m} = −v_m about the wall face, whose own v = 0 is never touched).
+// Interpolation then sees the velocity field the Navier–Stokes solver itself extends into the
+// wall (with u_wall = U at the top), and spreading, the adjoint, returns the folded part of a
+// force with the opposite sign. Nodes must stay above 0.25 dy from a wall. WallMode::Keep2Cells
+// refuses nodes closer than 2 dy instead (for scalars such as the indicator, whose reflection
+// is even).
 //
 // Spreading is deterministic and independent of the number of OpenMP threads (bit for bit): the
 // work is split by output y plane, and every plane sums its nodes in one fixed order.
@@ -22,6 +27,7 @@ namespace caps::ft {
 
 // Where a scalar lives on the MAC cell; a YFace field has ny + 1 planes, the others ny.
 enum class Loc { Centre, XFace, YFace, ZFace };
+enum class WallMode { Mirror, Keep2Cells };
 
 // Kernel weights of a set of nodes, computed once and reusable for several transfers at the same
 // positions (e.g. the indicator and the force at one time level). Keep one object and assign()
@@ -41,12 +47,18 @@ struct DeltaStencils {
   // Nodes ordered by y[o].i0 (stable): those with i0 = b are order[o][start[o][b] .. start[o][b+1]).
   std::vector<int> order[2], start[2];
   int jlo[2] = {0, 0}, jhi[2] = {-1, -1};  // planes touched (inclusive), per y offset
+  // Mirror mode: weight of the cell-centred stencil folded from beyond the top wall; the
+  // interpolated u gains 2 U × this (the inhomogeneous part of the ghost value).
+  std::vector<double> top_ghost;
+  WallMode mode = WallMode::Mirror;
 
   DeltaStencils() = default;
-  // Both throw std::runtime_error if a node is non-finite or within 2 dy of a wall (and then
+  // Both throw std::runtime_error if a node is non-finite or too close to a wall (and then
   // leave the object unchanged).
-  DeltaStencils(const Grid& grid, const Points& X, Kernel k = Kernel::Cosine4);
-  void assign(const Grid& grid, const Points& X, Kernel k = Kernel::Cosine4);
+  DeltaStencils(const Grid& grid, const Points& X, Kernel k = Kernel::Cosine4,
+                WallMode m = WallMode::Mirror);
+  void assign(const Grid& grid, const Points& X, Kernel k = Kernel::Cosine4,
+              WallMode m = WallMode::Mirror);
 };
 
 // Velocity (vector on the faces: u on x-faces, v on y-faces, w on z-faces).
@@ -55,7 +67,8 @@ void spread(const Grid& g, const Points& X, const Points& F, Velocity& f,
 void interpolate(const Grid& g, const Velocity& u, const Points& X, Points& U,
                  Kernel k = Kernel::Cosine4);
 void spread(const DeltaStencils& s, const Points& F, Velocity& f);
-void interpolate(const DeltaStencils& s, const Velocity& u, Points& U);
+// u_top: the top wall's x velocity U, entering through the mirrored ghost values.
+void interpolate(const DeltaStencils& s, const Velocity& u, Points& U, double u_top = 0.0);
 
 // One scalar field at location loc (cell centres by default), e.g. one component of the
 // area-weighted normals for the indicator function.

@@ -323,22 +323,79 @@ TEST(Spread, IndependentOfThreadCount) {
 }
 
 TEST(Spread, RejectsNodesNearTheWall) {
+  // Keep2Cells refuses nodes within 2 dy; Mirror (the default) only those within 0.25 dy.
   const Grid& g = kGrid;
   const double dy = g.dy();
-  Velocity f(g);
   for (double y : {1.9 * dy, g.Ly - 1.9 * dy, -0.5, g.Ly + 1.0}) {
     const Points X{Vec3(1.0, 1.5, 0.5), Vec3(1.0, y, 0.5)};
     try {
-      spread(g, X, Points(2, Vec3(1, 1, 1)), f);
+      DeltaStencils st(g, X, Kernel::Cosine4, WallMode::Keep2Cells);
       ADD_FAILURE() << "no error for y = " << y;
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("is within two cells of the wall"), std::string::npos)
-          << e.what();
+      EXPECT_NE(std::string(e.what()).find("cells of the wall"), std::string::npos) << e.what();
     }
-    Points U;
-    EXPECT_THROW(interpolate(g, f, X, U), std::runtime_error);
   }
+  for (double y : {0.2 * dy, g.Ly - 0.2 * dy, -0.5})
+    EXPECT_THROW(DeltaStencils(g, {Vec3(1.0, y, 0.5)}), std::runtime_error) << y;
+  EXPECT_NO_THROW(DeltaStencils(g, {Vec3(1.0, 0.3 * dy, 0.5)}));
   EXPECT_THROW(DeltaStencils(g, {Vec3(1.0, std::nan(""), 0.5)}), std::runtime_error);
+}
+
+TEST(Spread, MirrorAtTheWallsInterpolatesCouetteExactly) {
+  // The no-slip ghost cells extend u = U y/L_y linearly through both walls, so with a kernel of
+  // zero first moment (Peskin4) the mirrored interpolation is exact right up to the walls.
+  const Grid& g = kGrid;
+  const double U = 2.5;
+  Velocity u(g);
+  for (int j = 0; j < g.ny; ++j)
+    for (int k = 0; k < g.nz; ++k)
+      for (int i = 0; i < g.nx; ++i) u.u(i, j, k) = U * (j + 0.5) / g.ny;
+  Points X;
+  for (double e : {0.3, 0.7, 1.2, 1.6, 2.5}) {
+    X.push_back(Vec3(0.37, e * g.dy(), 0.81));
+    X.push_back(Vec3(1.13, g.Ly - e * g.dy(), 0.22));
+  }
+  Points V;
+  interpolate(DeltaStencils(g, X, Kernel::Peskin4), u, V, U);
+  for (std::size_t n = 0; n < X.size(); ++n) {
+    EXPECT_NEAR(V[n].x(), U * X[n].y() / g.Ly, 1e-12) << "y = " << X[n].y();
+    EXPECT_EQ(V[n].y(), 0.0);
+  }
+}
+
+TEST(Spread, MirrorKeepsAdjointnessNearTheWalls) {
+  const Grid& g = kGrid;
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> r(-1, 1);
+  Velocity u(g), f(g);
+  for (Field* c : {&u.u, &u.v, &u.w})
+    for (double& x : c->data) x = r(gen);
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) u.v(i, 0, k) = u.v(i, g.ny, k) = 0.0;
+  Points X, F;
+  for (int n = 0; n < 40; ++n) {
+    const double y = (n % 2 ? 0.3 : g.ny - 1.7) * g.dy() + 0.03 * n * g.dy();
+    X.push_back(Vec3(0.1 * n, y, 0.05 * n));
+    F.push_back(Vec3(r(gen), r(gen), r(gen)));
+  }
+  const DeltaStencils st(g, X);
+  spread(st, F, f);
+  Points V;
+  interpolate(st, u, V);
+  double lhs = 0, rhs = 0;
+  const double dV = g.dx() * g.dy() * g.dz();
+  for (int c = 0; c < 3; ++c) {
+    const Field& a = c == 0 ? f.u : c == 1 ? f.v : f.w;
+    const Field& b = c == 0 ? u.u : c == 1 ? u.v : u.w;
+    for (std::size_t m = 0; m < a.data.size(); ++m) lhs += a.data[m] * b.data[m] * dV;
+  }
+  for (std::size_t n = 0; n < X.size(); ++n) rhs += F[n].dot(V[n]);
+  EXPECT_NEAR(lhs, rhs, 1e-12 * (std::abs(lhs) + 1));
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) {
+      EXPECT_EQ(f.v(i, 0, k), 0.0);
+      EXPECT_EQ(f.v(i, g.ny, k), 0.0);
+    }
 }
 
 TEST(Spread, NeverTouchesTheWallFaces) {
