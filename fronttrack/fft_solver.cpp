@@ -123,6 +123,8 @@ void apply_operator(Location loc, Bc bc, double a, double b, const Field& phi, F
   }
 }
 
+namespace {
+
 // c − a·b with a single rounding where the hardware has FMA. Written out so that every code path
 // below (vector body, scalar remainder, any thread partition) rounds identically whatever the
 // compiler's contraction choices.
@@ -133,8 +135,6 @@ inline double fnma(double a, double b, double c) {
   return c - a * b;
 #endif
 }
-
-namespace {
 
 // The y-sweep kernels, on modes [m0, m1) of planes stored as interleaved re/im; ip is one plane
 // of (inverse) pivots, shared by re and im.
@@ -162,16 +162,30 @@ void sweep_back(double* out, const double* y, const double* __restrict xn,
     out[2 * m + 1] = fnma(c, xn[2 * m + 1], y[2 * m + 1]);
   }
 }
-// out ← (r − l·lo − l·hi)·w: the middle row, where the two eliminations meet (lo, hi may be null).
-void sweep_middle(double* __restrict out, const double* __restrict r, const double* __restrict lo,
-                  const double* __restrict hi, const double* __restrict w, double l,
-                  std::size_t m0, std::size_t m1) {
-  for (std::size_t k = 2 * m0; k < 2 * m1; ++k) {
-    double v = r[k];
-    if (lo) v = fnma(l, lo[k], v);
-    if (hi) v = fnma(l, hi[k], v);
-    out[k] = v * w[k / 2];
-  }
+// out ← (r − l·lo − l·hi)·w: the middle row, where the two eliminations meet; lo / hi are absent
+// when the middle row is a wall row.
+template <bool Lo, bool Hi>
+void sweep_middle_t(double* __restrict out, const double* __restrict r,
+                    const double* __restrict lo, const double* __restrict hi,
+                    const double* __restrict w, double l, std::size_t m0, std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m)
+    for (std::size_t c = 2 * m; c < 2 * m + 2; ++c) {
+      double v = r[c];
+      if constexpr (Lo) v = fnma(l, lo[c], v);
+      if constexpr (Hi) v = fnma(l, hi[c], v);
+      out[c] = v * w[m];
+    }
+}
+void sweep_middle(double* out, const double* r, const double* lo, const double* hi,
+                  const double* w, double l, std::size_t m0, std::size_t m1) {
+  if (lo && hi)
+    sweep_middle_t<true, true>(out, r, lo, hi, w, l, m0, m1);
+  else if (lo)
+    sweep_middle_t<true, false>(out, r, lo, hi, w, l, m0, m1);
+  else if (hi)
+    sweep_middle_t<false, true>(out, r, lo, hi, w, l, m0, m1);
+  else
+    sweep_middle_t<false, false>(out, r, lo, hi, w, l, m0, m1);
 }
 
 }  // namespace
@@ -282,22 +296,39 @@ const FftSolver::Impl::Factor& FftSolver::Impl::factor(double a, double b) {
     const int nt = omp_get_num_threads(), t = omp_get_thread_num();
     const std::size_t chunk = (nm + nt - 1) / nt;
     const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
-    auto diag = [&](int j, std::size_t m) {
-      // End rows carry the ghost rule (both ends at once when n = 1).
-      const double shift = 2.0 * cy + (j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0);
-      return (fnma(b, lam[m], a) + shift) * N;
+    // 2b/dy² plus, on the end rows, the ghost rule (both ends at once when n = 1).
+    auto shift = [&](int j) {
+      return 2.0 * cy + ((j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0));
     };
-    for (int j = 0; j < k; ++j)  // from the bottom: p_j = D_j − l²/p_{j−1}
-      for (std::size_t m = m0; m < m1; ++m)
-        IP(j)[m] = 1.0 / (j == 0 ? diag(j, m) : fnma(l2, IP(j - 1)[m], diag(j, m)));
-    for (int j = n - 1; j > k; --j)  // from the top: q_j = D_j − l²/q_{j+1}
-      for (std::size_t m = m0; m < m1; ++m)
-        IP(j)[m] = 1.0 / (j == n - 1 ? diag(j, m) : fnma(l2, IP(j + 1)[m], diag(j, m)));
-    for (std::size_t m = m0; m < m1; ++m) {  // middle: D_k − l²/p_{k−1} − l²/q_{k+1}
-      double d = diag(k, m);
-      if (k > 0) d = fnma(l2, IP(k - 1)[m], d);
-      if (k < n - 1) d = fnma(l2, IP(k + 1)[m], d);
-      IP(k)[m] = 1.0 / d;
+    for (int j = 0; j < k; ++j) {  // from the bottom: p_j = D_j − l²/p_{j−1}
+      const double sh = shift(j);
+      double* ip = IP(j);
+      const double* prev = j == 0 ? nullptr : IP(j - 1);
+      for (std::size_t m = m0; m < m1; ++m) {
+        const double d = (fnma(b, lam[m], a) + sh) * N;
+        ip[m] = 1.0 / (prev ? fnma(l2, prev[m], d) : d);
+      }
+    }
+    for (int j = n - 1; j > k; --j) {  // from the top: q_j = D_j − l²/q_{j+1}
+      const double sh = shift(j);
+      double* ip = IP(j);
+      const double* prev = j == n - 1 ? nullptr : IP(j + 1);
+      for (std::size_t m = m0; m < m1; ++m) {
+        const double d = (fnma(b, lam[m], a) + sh) * N;
+        ip[m] = 1.0 / (prev ? fnma(l2, prev[m], d) : d);
+      }
+    }
+    {  // the middle row: D_k − l²/p_{k−1} − l²/q_{k+1}
+      const double sh = shift(k);
+      double* ip = IP(k);
+      const double* lo = k > 0 ? IP(k - 1) : nullptr;
+      const double* hi = k < n - 1 ? IP(k + 1) : nullptr;
+      for (std::size_t m = m0; m < m1; ++m) {
+        double d = (fnma(b, lam[m], a) + sh) * N;
+        if (lo) d = fnma(l2, lo[m], d);
+        if (hi) d = fnma(l2, hi[m], d);
+        ip[m] = 1.0 / d;
+      }
     }
   }
   // The singular (0,0) mode: pin x_k = 0; the remaining equations then fix the rest, and the
@@ -425,7 +456,7 @@ void FftSolver::solve(double a, double b, const Field& f, Field& phi, double g_b
   const double l = fac.l;
   // Ghost terms of the (0,0) mode moved to the rhs (uniform wall values), in FFT units.
   const bool dirichlet_cell = s.loc == Location::CellY && s.bc == Bc::Dirichlet;
-  const double wall = dirichlet_cell ? 2.0 * b / (g.dy() * g.dy()) * pl : 0.0;
+  const double wall = dirichlet_cell ? 2.0 * b / (g.dy() * g.dy()) * static_cast<double>(pl) : 0.0;
 
   auto X = [&](int j) { return reinterpret_cast<double*>(s.spec.p + j * s.ps); };
   auto IP = [&](int j) { return fac.ip.data() + static_cast<std::size_t>(j) * nm; };

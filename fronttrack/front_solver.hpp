@@ -43,7 +43,10 @@ class FrontSolver {
   double min_edge_;
 };
 
-// Stability limit of the explicit membrane coupling, dt ≤ C ε Δ/γ̇ (capsules; Ca for drops).
-inline constexpr double kMembraneStability = 1.0;
+// Limit of the explicit membrane coupling, dt ≤ C ε Δ/γ̇ (capsules; Ca for drops), Δ the
+// larger of the grid spacing and the shortest edge. Measured (NH, ε = 0.05, Δ = a/4, level 3,
+// t = 2): D is unchanged to 1e-4 for dt up to 2εΔ and 20% off at 4εΔ; with the default
+// [fronttrack] safety = 0.5 the automatic step is εΔ.
+inline constexpr double kMembraneStability = 2.0;
 
 }  // namespace caps::ft

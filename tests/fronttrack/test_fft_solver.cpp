@@ -265,21 +265,33 @@ TEST(FftSolverConvergence, PressureNeumannSecondOrder) { check_second_order(kPre
 TEST(FftSolverConvergence, CellDirichletSecondOrder) { check_second_order(kCellDirichlet); }
 TEST(FftSolverConvergence, FaceDirichletSecondOrder) { check_second_order(kFace); }
 
-TEST(FftSolverThreads, OneAndTwoThreadsAgree) {
-  const Grid g{32, 24, 16, 2.0, 1.0, 1.5};
+// 1 and 2 threads split the y planes in halves, 3 split the FFTs by plane and the sweeps by mode;
+// the per-mode arithmetic is the same, so all agree bitwise (asserted to 1e-13).
+TEST(FftSolverThreads, OneTwoAndThreeThreadsAgree) {
   const int saved = omp_get_max_threads();
-  for (Kind kind : {kPressure, kCellDirichlet, kFace}) {
-    // One object for both runs: a measured plan can differ between objects.
-    FftSolver solver(g, kind.loc, kind.bc, Planning::Measure);
-    const double a = kind.bc == Bc::Neumann ? 0.0 : 1.0, b = kind.bc == Bc::Neumann ? -1.0 : 0.01;
-    const Field f = random_field(g, kind.loc, 11, kind.bc == Bc::Neumann);
-    Field p1(g, solver.planes()), p2(g, solver.planes());
-    omp_set_num_threads(1);
-    solver.solve(a, b, f, p1, 0.2, -0.3);
-    omp_set_num_threads(2);
-    solver.solve(a, b, f, p2, 0.2, -0.3);
-    EXPECT_LE(max_diff(p1, p2), 1e-13 * max_abs(p1.data));
-  }
+  for (const Grid& g : {Grid{32, 24, 16, 2.0, 1.0, 1.5}, Grid{12, 3, 6, 1.0, 0.4, 0.7}})
+    for (Kind kind : {kPressure, kCellDirichlet, kFace}) {
+      // One object for all runs: a measured plan can differ between objects.
+      FftSolver solver(g, kind.loc, kind.bc, Planning::Measure);
+      const bool neumann = kind.bc == Bc::Neumann;
+      const double a = neumann ? 0.0 : 1.0, b = neumann ? -1.0 : 0.01;
+      const Field f = random_field(g, kind.loc, 11, neumann);
+      Field p1(g, solver.planes());
+      omp_set_num_threads(1);
+      solver.solve(a, b, f, p1, 0.2, -0.3);
+      for (int nt : {2, 3}) {
+        Field pn(g, solver.planes());
+        omp_set_num_threads(nt);
+        solver.solve(a, b, f, pn, 0.2, -0.3);
+        EXPECT_LE(max_diff(p1, pn), 1e-13 * max_abs(p1.data)) << nt << " threads";
+      }
+      // Factorisation done under 2 threads by a second object.
+      FftSolver other(g, kind.loc, kind.bc, Planning::Measure);
+      Field p2(g, solver.planes());
+      omp_set_num_threads(2);
+      other.solve(a, b, f, p2, 0.2, -0.3);
+      EXPECT_LE(max_diff(p1, p2), 1e-13 * max_abs(p1.data)) << "second object";
+    }
   omp_set_num_threads(saved);
 }
 

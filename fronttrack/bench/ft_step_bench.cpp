@@ -1,0 +1,88 @@
+// Time per front-tracking step at the paper's resolution (96 × 96 × 48 grid, 10242-node
+// neo-Hookean membrane at h0 = 1.2, ε = 0.6), split into its parts, against the bare FFT
+// skeleton measured in the same run: 2-D real forward and inverse FFTs of every y plane plus
+// one tridiagonal sweep per Fourier mode. The issue's target is step / skeleton ≤ 12.
+#include <benchmark/benchmark.h>
+#include <fftw3.h>
+#include <omp.h>
+
+#include <complex>
+#include <vector>
+
+#include "front_solver.hpp"
+#include "io/case_file.hpp"
+
+using namespace caps;
+
+namespace {
+
+const char* kCase = R"(
+[particle]
+capillary = 0.6
+mesh_level = 5
+h0 = 1.2
+[fronttrack]
+domain = [10.0, 10.0, 5.0]
+cells = [96, 96, 48]
+)";
+
+
+void BM_FftSkeleton(benchmark::State& st) {
+  const int nx = 96, ny = 96, nz = 48, nh = nx / 2 + 1;
+  std::vector<double> real(static_cast<std::size_t>(nx) * nz * ny, 1.0);
+  std::vector<std::complex<double>> spec(static_cast<std::size_t>(nh) * nz * ny);
+  int n[2] = {nz, nx};
+  fftw_plan fwd = fftw_plan_many_dft_r2c(2, n, 1, real.data(), nullptr, 1, nx * nz,
+                                         reinterpret_cast<fftw_complex*>(spec.data()), nullptr, 1,
+                                         nh * nz, FFTW_ESTIMATE);
+  fftw_plan inv = fftw_plan_many_dft_c2r(2, n, 1, reinterpret_cast<fftw_complex*>(spec.data()),
+                                         nullptr, 1, nh * nz, real.data(), nullptr, 1, nx * nz,
+                                         FFTW_ESTIMATE);
+  const std::size_t modes = static_cast<std::size_t>(nh) * nz;
+  std::vector<std::complex<double>> c(ny);
+  for (auto _ : st) {
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      fftw_execute_dft_r2c(fwd, real.data() + static_cast<std::size_t>(j) * nx * nz,
+                           reinterpret_cast<fftw_complex*>(spec.data() + j * modes));
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < modes; ++m) {  // Thomas sweep of a fixed tridiagonal (−1, 4, −1)
+      std::complex<double> prev = 0.0;
+      for (int j = 0; j < ny; ++j) {
+        auto& v = spec[j * modes + m];
+        v = (v + prev) * 0.25;
+        prev = v;
+      }
+      for (int j = ny - 2; j >= 0; --j) spec[j * modes + m] += 0.25 * spec[(j + 1) * modes + m];
+    }
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      fftw_execute_dft_c2r(inv, reinterpret_cast<fftw_complex*>(spec.data() + j * modes),
+                           real.data() + static_cast<std::size_t>(j) * nx * nz);
+    benchmark::DoNotOptimize(real.data());
+  }
+  fftw_destroy_plan(fwd);
+  fftw_destroy_plan(inv);
+}
+
+void BM_FrontTrackingStep(benchmark::State& st) {
+  ft::FrontSolver s(parse_case(kCase, "bench"));
+  const double dt = s.automatic_dt();
+  s.step(dt);  // warm-up: factorisations, first-touch
+  s.flow().timers = ft::StepTimers{};
+  for (auto _ : st) s.step(dt);
+  const auto& tm = s.flow().timers;
+  const double n = static_cast<double>(tm.steps);
+  st.counters["advection_ms"] = 1e3 * tm.advection / n;
+  st.counters["viscous_ms"] = 1e3 * tm.viscous / n;
+  st.counters["poisson_ms"] = 1e3 * tm.poisson / n;
+  st.counters["membrane_ms"] = 1e3 * tm.membrane / n;
+  st.counters["spread_interp_ms"] = 1e3 * tm.spread_interp / n;
+  st.counters["threads"] = omp_get_max_threads();
+}
+
+}  // namespace
+
+BENCHMARK(BM_FftSkeleton)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrontTrackingStep)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(5.0);
+BENCHMARK_MAIN();
