@@ -20,3 +20,10 @@ foreach(part common bem fronttrack)
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Command-line contract of both solvers (exit codes and one-line errors).
+foreach(solver bemcapsule ftcapsule)
+  if(TARGET ${solver})
+    add_test(NAME Cli.${solver} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:${solver}>)
+  endif()
+endforeach()
