@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "diagnostics/sample.hpp"
 #include "membrane/make_interface.hpp"
 #include "mesh/mesh_upkeep.hpp"
+#include "run.hpp"
+#include "viscous_velocity.hpp"
 
 namespace caps::bem {
 
@@ -33,7 +36,22 @@ Dynamics::Dynamics(const Case& c)
 void Dynamics::evaluate(const Points& x, Evaluation& e, bool hold_height) const {
   e.x = x;
   force_->forces(x, e.F);
-  single_layer_.velocity(x, e.F, e.u);
+  const double lambda = case_.particle.viscosity_ratio;
+  if (lambda != 1.0) {
+    // Second-kind equation (viscous_velocity.hpp), warm-started from e.u when it holds the
+    // previous evaluation's velocity.
+    ViscousVelocityOptions o;
+    o.wall = case_.flow.wall, o.shear_rate = case_.flow.shear_rate, o.viscosity_ratio = lambda;
+    const GmresResult r = ViscousVelocity(mesh_, o).velocity(x, e.F, e.u);
+    if (!r.converged) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "GMRES did not converge (λ = %g, %d iterations, residual %.2e)",
+                    lambda, r.iterations, r.residual);
+      throw SolverError(buf);
+    }
+  } else {
+    single_layer_.velocity(x, e.F, e.u);
+  }
   if (case_.is_drop()) {
     drop_mesh_velocity(mesh_, x, e.u, kDropMeshRelaxation * case_.flow.shear_rate, e.w);
   } else {
@@ -50,6 +68,7 @@ void heun_step(const Dynamics& d, Points& x, double dt, Evaluation& e, bool hold
   Points x1(x.size());
   for (std::size_t n = 0; n < x.size(); ++n) x1[n] = x[n] + dt * e.w[n];
   Evaluation e1;
+  if (d.case_params().particle.viscosity_ratio != 1.0) e1.u = e.u;  // GMRES warm start
   d.evaluate(x1, e1, hold_height);
   for (std::size_t n = 0; n < x.size(); ++n) x[n] += 0.5 * dt * (e.w[n] + e1.w[n]);
 }

@@ -1,4 +1,4 @@
-// bemcapsule: the boundary-element reference solver (Stokes limit, λ = 1).
+// bemcapsule: the boundary-element reference solver (Stokes limit, any viscosity ratio λ).
 #include <omp.h>
 
 #include <cstdio>
@@ -13,7 +13,8 @@ namespace {
 const char* kHelp = R"(usage: bemcapsule run CASE.toml [options]
 
 Boundary-element solver for a capsule or drop in simple shear u = (γ̇y, 0, 0) above a
-plane wall at y = 0 (Blake image kernel) or unbounded ([flow] wall = false), at λ = 1.
+plane wall at y = 0 (Blake image kernel) or unbounded ([flow] wall = false), at any
+viscosity ratio λ = [particle] viscosity_ratio (λ ≠ 1: second-kind equation, GMRES).
 
 options:
   --out DIR          output folder (default: out); writes DIR/diagnostics.h5 and,
@@ -44,9 +45,6 @@ int main(int argc, char** argv) {
       return 0;
     }
     const caps::Case c = caps::load_case(cl.case_path, cl.overrides);
-    if (c.particle.viscosity_ratio != 1.0)
-      throw caps::CaseError(cl.case_path + ": particle.viscosity_ratio: bemcapsule supports only 1 "
-                            "(the λ ≠ 1 double layer is not implemented yet)");
     const int threads = cl.threads > 0 ? cl.threads : c.run.threads;
     if (threads > 0) omp_set_num_threads(threads);
     const caps::bem::RunOptions o{cl.out_dir, cl.quiet};

@@ -27,7 +27,10 @@ std::string shortest(double v) {
 
 std::string join(const std::vector<hsize_t>& d) {
   std::string s;
-  for (auto n : d) s += (s.empty() ? "" : " ") + std::to_string(n);
+  for (auto n : d) {
+    if (!s.empty()) s += ' ';
+    s += std::to_string(n);
+  }
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include "diagnostics/sample.hpp"
 #include "diagnostics/tank_treading.hpp"
 #include "diagnostics/shape.hpp"
+#include "flow_snapshots.hpp"
 #include "front_solver.hpp"
 #include "io/diagnostics_h5.hpp"
 #include "io/progress.hpp"
@@ -49,9 +50,14 @@ int run(const Case& c, const RunOptions& o) {
   out.add_extra_scalar("max_divergence");
   if (resumed) out.truncate_after(next_sample - 0.5 * c.run.output_interval);
   std::unique_ptr<SnapshotWriter> snaps;
+  std::unique_ptr<FlowSnapshotWriter> flow_snaps;  // x–y and y–z slices through the centroid
   if (c.run.snapshot_interval > 0) {
     snaps = std::make_unique<SnapshotWriter>(o.out_dir, resumed);
-    if (resumed) snaps->truncate_after(next_snapshot - 0.5 * c.run.snapshot_interval);
+    flow_snaps = std::make_unique<FlowSnapshotWriter>(o.out_dir, s.flow().grid(), resumed);
+    if (resumed) {
+      snaps->truncate_after(next_snapshot - 0.5 * c.run.snapshot_interval);
+      flow_snaps->truncate_after(next_snapshot - 0.5 * c.run.snapshot_interval);
+    }
   }
   const Grid& g = s.flow().grid();
   if (!o.quiet)
@@ -76,6 +82,8 @@ int run(const Case& c, const RunOptions& o) {
     }
     if (snaps && s.t >= next_snapshot - eps_t) {
       snaps->write(s.t, s.X, s.mesh().tri);
+      const Vec3 xc = centroid(s.X, s.mesh().tri);
+      flow_snaps->write(s.t, s.flow().u, s.flow().p, xc.z(), xc.x());
       next_snapshot += c.run.snapshot_interval;
     }
     if (s.t >= c.run.t_end - eps_t) break;

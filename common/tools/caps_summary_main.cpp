@@ -45,8 +45,9 @@ void print_quasi_steady(const QuasiSteadyTable& q, bool drop, double eps, double
   std::printf("\nquasi-steady table (%zu rows); V_stresslet from S22 = S_mem22, %s\n", q.size(),
               drop ? "V_chan_leal (4.6) from the row's D"
                    : "V_corr (4.18) with intercept 0, eps_cr = 0.15");
-  std::printf("%8s %11s %11s %9s %8s %9s %5s %12s %12s\n", "h", "V_lat", "V_slip", "D",
-              "phi[deg]", "T_tt", "conv", "V_stresslet", drop ? "V_chan_leal" : "V_corr");
+  std::printf("%8s %11s %11s %9s %8s %9s %5s %12s %12s%s\n", "h", "V_lat", "V_slip", "D",
+              "phi[deg]", "T_tt", "conv", "V_stresslet", drop ? "V_chan_leal" : "V_corr",
+              drop ? "      D_SH   V_slip_SH" : "");
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double h = q.h[i];
     const double vs =  // + 0.0 prints -0 as 0
@@ -55,9 +56,13 @@ void print_quasi_steady(const QuasiSteadyTable& q, bool drop, double eps, double
       return drop ? theory::chan_leal_lateral_velocity_from_D(q.D[i], lambda, h)
                   : theory::capsule_lateral_velocity(eps, h, kEpsCritical, 0.0);
     });
-    std::printf("%8.4g %11.4e %11.4e %9.5f %8.3f %9.4g %5s %12.4e %12.4e\n", h, q.v_lat[i],
+    std::printf("%8.4g %11.4e %11.4e %9.5f %8.3f %9.4g %5s %12.4e %12.4e", h, q.v_lat[i],
                 q.v_slip[i], q.D[i], q.phi[i] * kDeg, q.tank_treading_period[i],
                 q.converged[i] != 0 ? "yes" : "no", vs, vc);
+    if (drop)  // Shapira & Haber's deformation (4.5) and slip (4.7) at this height
+      std::printf(" %9.5f %11.4e", safe([&] { return theory::shapira_haber_deformation(eps, lambda, h); }),
+                  safe([&] { return theory::shapira_haber_slip(lambda, h); }));
+    std::printf("\n");
   }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -218,7 +219,8 @@ TEST(FlowSnapshot, SlicesShapesValuesTimesAndXdmf) {
   EXPECT_EQ(count("<Grid Name=\"xy\" GridType=\"Uniform\">"), 2u);
   EXPECT_EQ(count("<Grid Name=\"yz\" GridType=\"Uniform\">"), 2u);
 
-  const std::regex item(R"(<DataItem Dimensions="([^"]*)"[^>]*Format="HDF">flow\.h5:([^<]*)</DataItem>)");
+  const std::regex item(
+      R"re(<DataItem Dimensions="([^"]*)"[^>]*Format="HDF">flow\.h5:([^<]*)</DataItem>)re");
   int items = 0;
   for (auto it = std::sregex_iterator(x.begin(), x.end(), item); it != std::sregex_iterator(); ++it) {
     const std::string path = (*it)[2];
@@ -229,8 +231,8 @@ TEST(FlowSnapshot, SlicesShapesValuesTimesAndXdmf) {
 
   // Topology point counts and origins (z y x) per grid, in file order.
   const std::regex grid(
-      R"(<Grid Name="(xy|yz)"[\s\S]*?TopologyType="3DCoRectMesh" Dimensions="([^"]*)"[\s\S]*?)"
-      R"(Name="Origin"[^>]*>([^<]*)<[\s\S]*?Name="Spacing"[^>]*>([^<]*)<)");
+      R"re(<Grid Name="(xy|yz)"[\s\S]*?TopologyType="3DCoRectMesh" Dimensions="([^"]*)")re"
+      R"re([\s\S]*?Name="Origin"[^>]*>([^<]*)<[\s\S]*?Name="Spacing"[^>]*>([^<]*)<)re");
   const std::vector<std::vector<double>> origins{{zc(2), yc(0), xc(0)}, {zc(0), yc(0), xc(1)},
                                                  {zc(0), yc(0), xc(0)}, {zc(0), yc(0), xc(nx - 1)}};
   std::size_t g = 0;
