@@ -1,5 +1,6 @@
 #include "gmres.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace caps::bem {
@@ -57,13 +58,14 @@ GmresResult gmres(const LinearOperator& A, const std::vector<double>& b, std::ve
         H[i][k] = t;
       }
       const double d = std::hypot(H[k][k], H[k + 1][k]);
+      if (d == 0.0) break;  // singular operator on the Krylov space: keep the cycle's k columns
       cs[k] = H[k][k] / d;
       sn[k] = H[k + 1][k] / d;
       H[k][k] = d;
       H[k + 1][k] = 0.0;
       g[k + 1] = -sn[k] * g[k];
       g[k] = cs[k] * g[k];
-      if (std::abs(g[k + 1]) <= opt.tol * bnorm || H[k][k] == 0.0) {
+      if (std::abs(g[k + 1]) <= opt.tol * bnorm) {
         ++k;
         break;
       }

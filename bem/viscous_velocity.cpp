@@ -1,6 +1,5 @@
 #include "viscous_velocity.hpp"
 
-#include <algorithm>
 #include <atomic>
 
 #include "double_layer.hpp"
@@ -39,14 +38,14 @@ GmresResult ViscousVelocity::velocity(const Points& x, const Points& F, Points& 
   }
   const double c = 1.0 - opt_.viscosity_ratio;
   const bool deflate = opt_.deflate_volume;
-  // y = u − (1 − λ)(K[u] − n̂ (1/S) Σ u·N).
+  // y = u − (1 − λ)(K[u] − n̂ (1/S) Σ K[u]·N): the flux of K[u] is removed (see the header).
   const LinearOperator A = [&](const std::vector<double>& v, std::vector<double>& y) {
     y.resize(v.size());
     K.apply(v.data(), y.data());
     double flux = 0.0;
     if (deflate)
       for (std::size_t n = 0; n < nn; ++n)
-        flux += v[3 * n] * N[n].x() + v[3 * n + 1] * N[n].y() + v[3 * n + 2] * N[n].z();
+        flux += y[3 * n] * N[n].x() + y[3 * n + 1] * N[n].y() + y[3 * n + 2] * N[n].z();
     flux /= S;
     for (std::size_t n = 0; n < nn; ++n)
       for (int k = 0; k < 3; ++k) y[3 * n + k] = v[3 * n + k] - c * (y[3 * n + k] - flux * nhat[n](k));

@@ -6,12 +6,16 @@
 // 1 + κ = 2/(1 + λ) it becomes
 //   u − (1 − λ) K[u] = u∞ + u^SL,      u^SL = SingleLayer::disturbance (the λ = 1 velocity),
 // so λ = 1 is the single layer itself. The spectrum of I − (1 − λ)K lies in [min(1, λ),
-// max(1, λ)]; its end λ is the volume mode (K[n] = n on a sphere). It is deflated with
-//   K[u] → K[u] − n̂(x₀) (1/S) ∫ u·n dS,
-// which moves that eigenvalue to 1 and leaves the solution unchanged: n is the left eigenvector
-// of K (∫ n·K[u] dS = ∫ n·u dS, the interior double-layer flow has no net flux), so both
-// systems give ∫ u·n dS = ∫ (u∞ + u^SL)·n dS = 0. Rigid-body modes have K = 0 (eigenvalue 1)
-// and need no deflation for λ ≤ 10. Solved by matrix-free GMRES, warm-started.
+// max(1, λ)]; its end λ is the volume mode (K[n] = n on a sphere). n is the left eigenvector of
+// that eigenvalue (∫ n·K[u] dS = ∫ n·u dS: the interior double-layer flow has no net flux), so
+// removing the flux of K[u],
+//   K[u] → K[u] − n̂(x₀) (1/S) ∫ K[u]·n dS,
+// moves that eigenvalue to 0 (eigenvalue 1 of the system) and keeps the others (Wielandt-type
+// deflation by projection). The solution is unchanged where the identity holds, and the
+// discrete system conserves volume exactly: Σ u·N = Σ (u∞ + u^SL)·N (nodal vector areas N),
+// whereas without deflation the quadrature error of the identity enters the flux divided by λ.
+// Rigid-body modes have K = 0 (eigenvalue 1) and need no deflation for λ ≤ 10. Solved by
+// matrix-free GMRES, warm-started.
 #include "gmres.hpp"
 #include "single_layer.hpp"
 

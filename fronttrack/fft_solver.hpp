@@ -4,8 +4,8 @@
 //
 // Method: real 2-D FFT (FFTW r2c / c2r, nz × nx) of every y plane diagonalises the periodic x and
 // z second differences, with eigenvalues −(4/dx²) sin²(π kx/nx) − (4/dz²) sin²(π kz/nz); each
-// Fourier mode then leaves one tridiagonal system in y, solved by the Thomas algorithm whose
-// pivots are precomputed per mode and cached by (a, b).
+// Fourier mode then leaves one tridiagonal system in y, solved by a two-ended Thomas elimination
+// (from both walls to the middle plane) whose pivots are precomputed per mode and cached by (a, b).
 //
 // The three y-boundary kinds:
 //   Location::CellY, Bc::Neumann   — pressure / projection. ny planes, ghost φ_{−1} = φ_0,
@@ -21,11 +21,14 @@
 // The y systems are definite, and the Thomas algorithm stable, when a·b ≥ 0 (a ≥ 0, b > 0 is SPD;
 // a = 0, b = −1 is the plain Laplacian ∇²φ = f).
 //
-// Threads: the plane FFTs are split across the OpenMP threads (one plan executed on different
-// arrays, which FFTW allows), the y sweeps across blocks of modes. The partition never changes
-// the arithmetic, so the result is bitwise independent of the thread count for a given solver
-// object. FFTW's planner is not thread-safe: construction and destruction are serialised by a
-// mutex here, but must not race with FFTW planning done elsewhere without that mutex.
+// Threads (OpenMP): with one or two threads each half of the y planes (below / above the middle
+// plane) is transformed, eliminated, back-substituted and transformed back by one thread, plane
+// by plane while the plane is in that core's cache; with more threads the FFTs are split by plane
+// and the sweeps by blocks of modes. One FFTW plan is executed on different arrays, which FFTW
+// allows. Every schedule does the same arithmetic per mode (explicit FMAs), so the result is
+// bitwise independent of the thread count for a given solver object. FFTW's planner is not
+// thread-safe: construction and destruction are serialised by a mutex here, but must not race
+// with FFTW planning done elsewhere without that mutex.
 #include <memory>
 
 #include "grid.hpp"

@@ -72,7 +72,11 @@ int run(const Case& c, const RunOptions& o) {
   Points F, U;
   while (true) {
     if (s.t >= next_sample - eps_t) {
-      s.sample_state(F, U);
+      try {
+        s.sample_state(F, U);
+      } catch (const std::runtime_error& e) {  // the front left the kernel's allowed band
+        throw SolverError("t = " + std::to_string(s.t) + ": " + e.what());
+      }
       DiagnosticsSample d = make_sample(s.t, s.mesh(), s.X, F, U, c.particle.viscosity_ratio,
                                         c.flow.shear_rate);
       d.extras["dt"] = dt;

@@ -136,3 +136,26 @@ TEST(DoubleLayer, SameResultWithOneAndTwoThreads) {
   K.apply(u, b);
   for (int n = 0; n < m.num_nodes(); ++n) EXPECT_EQ((a[n] - b[n]).norm(), 0.0);
 }
+
+TEST(DoubleLayer, SphereStrainMode) {
+  // Free space, sphere, u = E·x (E symmetric traceless): K[u] = (2/5) E·x (quadrature of the
+  // continuous integral in polar coordinates about x₀, to 1e-7). It sets the instantaneous
+  // velocity 5E·x/(3 + 2λ) of a spherical drop without traction jump: u − (1 − λ)K[u] = E·x.
+  const Mat3 E = (Mat3() << 0.2, 0.5, 0.0, 0.5, -0.4, 0.3, 0.0, 0.3, 0.2).finished();
+  double prev = 1.0;
+  for (int level = 2; level <= 3; ++level) {
+    const Vec3 c(0.3, 2.0, -0.1);  // K[const] = 0, so K[E·x] = (2/5) E·(x − c)
+    const SurfaceMesh m = icosphere(level, 0.8, c);
+    Points u(m.num_nodes()), Ku;
+    for (int i = 0; i < m.num_nodes(); ++i) u[i] = E * m.x[i];
+    DoubleLayer(m.tri, m.x, false).apply(u, Ku);
+    double worst = 0.0, umax = 0.0;
+    for (int i = 0; i < m.num_nodes(); ++i) {
+      worst = std::max(worst, (Ku[i] - 0.4 * E * (m.x[i] - c)).norm());
+      umax = std::max(umax, (E * (m.x[i] - c)).norm());
+    }
+    std::printf("level %d: max |K[Ex] - 0.4 E(x-c)| / max |E(x-c)| = %.3e\n", level, worst / umax);
+    EXPECT_LT(worst, 0.4 * prev);
+    prev = worst;
+  }
+}

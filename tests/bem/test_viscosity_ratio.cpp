@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "diagnostics/sample.hpp"
+#include "diagnostics/stresslet.hpp"
 #include "dynamics.hpp"
 #include "io/case_file.hpp"
 #include "mesh/icosphere.hpp"
@@ -95,7 +96,9 @@ std::vector<DiagnosticsSample> simulate(const Case& c, double t_end, bool hold_h
     out.push_back(make_sample(t, d.mesh(), e.x, e.F, e.u, c.particle.viscosity_ratio, c.flow.shear_rate));
     if (getenv("VR_DEBUG")) {
       const auto st = viscous_solve_stats();
-      std::printf("  t = %.3f D = %.5f solves %ld its %ld max %d\n", t, out.back().D, st.solves, st.iterations, st.max_iterations);
+      double lmin = 1e9, lmax = 0;
+      for (const auto& ed : d.mesh().edges()) { const double l = (x[ed[0]] - x[ed[1]]).norm(); lmin = std::min(lmin, l); lmax = std::max(lmax, l); }
+      std::printf("  t = %.3f D = %.5f solves %ld its %ld max %d edges %.4f %.4f vol %.5f\n", t, out.back().D, st.solves, st.iterations, st.max_iterations, lmin, lmax, out.back().volume);
     }
   }
   return out;
@@ -203,6 +206,37 @@ TEST(ViscosityRatio, UniformTractionTranslatesRigidlyAtAnyLambda) {
   }
 }
 
+TEST(ViscosityRatio, SphericalDropInShearWithoutLoad) {
+  // No traction jump, u∞ = γ̇ y e_x = γ̇ y_c e_x + Ω×(x − c) + E·(x − c): the exact surface
+  // velocity is γ̇ y_c e_x + Ω×(x − c) + 5/(3 + 2λ) E·(x − c) (K[E·x] = (2/5) E·x on a sphere,
+  // the classical Ca = ∞ deformation rate). Free space, level 3.
+  const Vec3 c(0.1, 1.5, -0.2);
+  const SurfaceMesh m = icosphere(3, 1.0, c);
+  const Points F(m.num_nodes(), Vec3::Zero());
+  const Mat3 E = (Mat3() << 0, 0.5, 0, 0.5, 0, 0, 0, 0, 0).finished();
+  const Vec3 Om(0, 0, -0.5);
+  for (double lambda : {0.1, 1.0, 5.0}) {
+    ViscousVelocityOptions o;
+    o.wall = false, o.viscosity_ratio = lambda;
+    Points u;
+    const GmresResult r = ViscousVelocity(m, o).velocity(m.x, F, u);
+    double worst = 0.0;
+    for (int n = 0; n < m.num_nodes(); ++n) {
+      const Vec3 d = m.x[n] - c;
+      const Vec3 exact = Vec3(c.y(), 0, 0) + Om.cross(d) + 5.0 / (3.0 + 2.0 * lambda) * E * d;
+      worst = std::max(worst, (u[n] - exact).norm());
+    }
+    // S_vrat (4.12b) of this u: −μ(1 − λ) (8πa³/3) 5/(3 + 2λ) E (the rotation drops out).
+    const Mat3 S = stresslet_viscosity_ratio(m.x, m.tri, u, lambda);
+    const Mat3 S_exact = -(1.0 - lambda) * (8.0 * kPi / 3.0) * 5.0 / (3.0 + 2.0 * lambda) * E;
+    std::printf("lambda = %.1f: %d iterations, max |u - exact| = %.3e, S_vrat12 = %.4f (exact %.4f)\n",
+                lambda, r.iterations, worst, S(0, 1), S_exact(0, 1));
+    EXPECT_LT(worst, 5e-3);
+    EXPECT_NEAR(S(0, 1), S_exact(0, 1), 0.03 * std::abs(S_exact(0, 1)) + 1e-12);
+    EXPECT_LT((S - S_exact).norm(), 0.03 * E.norm() * (8.0 * kPi / 3.0) * std::abs(1.0 - lambda) + 1e-12);
+  }
+}
+
 TEST(ViscosityRatio, DropDeformationFollowsTaylor) {
   // Unbounded shear, Ca = 0.1, level 2, D averaged over t ∈ [3, 4] (relaxation time
   // (2λ+3)(19λ+16)/(40(1+λ)) Ca ≤ 0.6). Level 2 overestimates D by ≈ 10% at λ = 1 (measured
@@ -214,7 +248,7 @@ TEST(ViscosityRatio, DropDeformationFollowsTaylor) {
   for (double lambda : lambdas) {
     const Case c = parse_case(kBaseCase, "test_viscosity_ratio",
                               {"particle.type=\"drop\"", "particle.capillary=0.1",
-                               "particle.viscosity_ratio=" + num(lambda)});
+                               "particle.viscosity_ratio=" + num(lambda), std::string("particle.mesh_level=") + (getenv("VR_LEV") ? getenv("VR_LEV") : "2")});
     const auto r = simulate(c, 4.0, false, getenv("VR_DTF") ? atof(getenv("VR_DTF")) : 1.0);
     D.push_back(mean_D(r, 3.0, 4.0));
     const double DT = theory::taylor_deformation(0.1, lambda);
