@@ -26,8 +26,8 @@ inline void blake_image_T_apply(double x1, double x2, double x3, double y1, doub
   const double c = -2.0 * h * x2;
   const double Xd = X1 * dx + X2 * dy + X3 * dz, Xm = X1 * mx + X2 * my + X3 * mz;
   const double dm = dx * mx + dy * my + dz * mz, XdXm = Xd * Xm;
-  // a_j X_j-independent pieces: a_j = X_j (6 + 30 c ε_j/R²)/R⁵ − δ_j2 12h/R⁵,
-  // b_j = −ε_j X_j (6c + 12h X₂)/R⁵, s_j = −6c ε_j/R⁵ (ε = (+1, −1, +1)).
+  // T[j] = a_j XXᵀ + b_j I + s_j (e_j Xᵀ + X e_jᵀ) with a_j = X_j (6 + 30 c ε_j/R²)/R⁵ − δ_j2 12h/R⁵,
+  // b_j = −ε_j X_j (6c + 12h X₂)/R⁵, s_j = −6c ε_j/R⁵ (ε = (+1, −1, +1)), c = −2h x₂.
   const double ap = 6.0 * iR5 + 30.0 * c * iR7, am = 6.0 * iR5 - 30.0 * c * iR7;
   const double bq = -(6.0 * c + 12.0 * h * X2) * iR5, s = -6.0 * c * iR5;
   ox += X1 * ap * XdXm + bq * X1 * dm + s * (dx * Xm + Xd * mx);
