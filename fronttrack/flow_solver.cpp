@@ -21,7 +21,8 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
       lap_(g),
       div_(g, g.ny),
       phi_(g, g.ny),
-      rhs_p_(g, g.ny) {}
+      rhs_p_(g, g.ny),
+      adv_work_(g) {}
 
 void FlowSolver::set_couette() {
   for (int j = 0; j < g_.ny; ++j)
@@ -40,7 +41,7 @@ void FlowSolver::step(double dt, const Velocity& f) {
   const double a = rho / dt, b = 0.5 * mu;
   {
     Stopwatch sw(timers.advection);
-    advection(u, N_);
+    advection(u, N_, adv_work_);
   }
   if (!have_history) {  // first step: forward Euler advection (AB2 with Nⁿ⁻¹ = Nⁿ)
     N_prev = N_;

@@ -10,6 +10,7 @@
 
 #include "fft_solver.hpp"
 #include "grid.hpp"
+#include "operators.hpp"
 #include "step_timers.hpp"
 
 namespace caps::ft {
@@ -43,6 +44,7 @@ class FlowSolver {
   FftSolver solve_u_, solve_v_, solve_p_;
   Velocity N_, rhs_, lap_;
   Field div_, phi_, rhs_p_;
+  AdvectionWork adv_work_;
 };
 
 }  // namespace caps::ft

@@ -10,7 +10,12 @@ void divergence(const Velocity& u, Field& div);
 // Adds s ∇φ to the velocity faces (v on wall faces untouched).
 void add_gradient(const Field& phi, double s, Velocity& u);
 // N = ∇·(uu) for each component, second-order central (energy-conserving) form.
-void advection(const Velocity& u, Velocity& N);
+struct AdvectionWork {  // edge products uv, uw, vw, kept between steps
+  explicit AdvectionWork(const Grid& g);
+  Field uv, uw, vw;
+};
+void advection(const Velocity& u, Velocity& N, AdvectionWork& work);
+void advection(const Velocity& u, Velocity& N);  // allocates its own work space
 double max_abs_divergence(const Velocity& u);
 double max_speed(const Velocity& u);
 

@@ -96,3 +96,41 @@ TEST(FlowSolver, SameResultWithOneAndTwoThreads) {
   }
   EXPECT_LE(diff, 1e-13 * scale);
 }
+
+TEST(Operators, AdvectionConvergesAtSecondOrder) {
+  // u = sin(2πx/L_x) g(y), w = cos(2πz/L_z) g(y), v = 0: N_u = ∂(u²)/∂x + ∂(uw)/∂z and
+  // N_w = ∂(uw)/∂x + ∂(w²)/∂z in closed form; the central scheme must converge at second order.
+  const double Lx = 2.0, Ly = 1.0, Lz = 1.5, kx = 2 * std::numbers::pi / Lx, kz = 2 * std::numbers::pi / Lz;
+  auto gy = [](double y) { return 1.0 + 0.5 * y; };
+  double prev = 0;
+  for (int n : {8, 16, 32}) {
+    const Grid g{n, n, n, Lx, Ly, Lz};
+    Velocity q(g), N(g);
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        for (int i = 0; i < n; ++i) {
+          const double y = (j + 0.5) * g.dy();
+          q.u(i, j, k) = std::sin(kx * i * g.dx()) * gy(y);
+          q.w(i, j, k) = std::cos(kz * k * g.dz()) * gy(y);
+        }
+    advection(q, N);
+    double err = 0;
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        for (int i = 0; i < n; ++i) {
+          const double y = (j + 0.5) * g.dy(), G = gy(y);
+          const double xu = i * g.dx(), zu = (k + 0.5) * g.dz();  // u point
+          const double Nu = 2 * std::sin(kx * xu) * std::cos(kx * xu) * kx * G * G -
+                            std::sin(kx * xu) * std::sin(kz * zu) * kz * G * G;
+          const double xw = (i + 0.5) * g.dx(), zw = k * g.dz();  // w point
+          const double Nw = std::cos(kx * xw) * kx * std::cos(kz * zw) * G * G -
+                            2 * std::cos(kz * zw) * std::sin(kz * zw) * kz * G * G;
+          err = std::max({err, std::abs(N.u(i, j, k) - Nu), std::abs(N.w(i, j, k) - Nw)});
+        }
+    for (double x : N.v.data) EXPECT_EQ(x, 0.0);
+    if (prev > 0) {
+      EXPECT_NEAR(prev / err, 4.0, 0.5) << "n " << n;
+    }
+    prev = err;
+  }
+}
