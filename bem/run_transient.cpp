@@ -38,8 +38,8 @@ void run_transient(const Case& c, const RunOptions& o) {
     const double t = k * dt;
     if (k == steps) d.evaluate(x, e);  // the final state needs its own evaluation
     else heun_step(d, x, dt, e, false);
-    // e now holds F, u at time t (before the step); x has advanced to t + dt.
-    const Points& xt = (k == steps) ? x : e.x;
+    // e holds x, F, u at time t (before the step); x has advanced to t + dt.
+    const Points& xt = e.x;
     check_state(c, d, e, t);
     if (k % per_sample == 0) {
       DiagnosticsSample s = make_sample(t, d.mesh(), xt, e.F, e.u, c.particle.viscosity_ratio,
