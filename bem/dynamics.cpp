@@ -79,4 +79,12 @@ double automatic_dt(const Case& c, double min_edge) {
   return std::min(mem, 0.02 / shear);
 }
 
+StepPlan plan_steps(const Case& c, const Dynamics& d) {
+  const double dt_req = c.bem.dt > 0 ? c.bem.dt : automatic_dt(c, d.min_edge());
+  const long per_sample =
+      std::max(1L, static_cast<long>(std::ceil(c.run.output_interval / dt_req - 1e-9)));
+  const double dt = c.run.output_interval / per_sample;
+  return {dt, per_sample, static_cast<long>(std::llround(c.run.t_end / dt))};
+}
+
 }  // namespace caps::bem

@@ -41,6 +41,15 @@ void heun_step(const Dynamics& d, Points& x, double dt, Evaluation& e, bool hold
 // Automatic step: the membrane's explicit limit dt ∝ μ ℓ_min / G_s (= ε ℓ_min/γ̇ in code units,
 // σ_s for drops), times kStabilityCoefficient, and at most 0.02/γ̇ for the shear itself.
 double automatic_dt(const Case& c, double min_edge);
+
+// The step actually taken: the requested one ([bem] dt, or automatic) shortened so that a whole
+// number of steps fills each output interval and samples fall exactly on k × output_interval.
+struct StepPlan {
+  double dt;
+  long per_sample;  // steps per output interval
+  long steps;       // steps to t_end
+};
+StepPlan plan_steps(const Case& c, const Dynamics& d);
 // Measured (capsule, level 3, ε = 0.05 and 0.1): 1.6 × this step is stable for 400 steps and
 // 1.7 × fails near step 155, so 1.0 keeps a 40% margin.
 inline constexpr double kStabilityCoefficient = 1.0;

@@ -46,10 +46,7 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
   c.particle.h0 = h;
   const Dynamics d(c);
   Points x = d.mesh().x;
-  const double dt_req = c.bem.dt > 0 ? c.bem.dt : automatic_dt(c, d.min_edge());
-  const long per_sample = std::max(1L, static_cast<long>(std::ceil(c.run.output_interval / dt_req - 1e-9)));
-  const double dt = c.run.output_interval / per_sample;
-  const long steps = static_cast<long>(std::llround(c.run.t_end / dt));
+  const auto [dt, per_sample, steps] = plan_steps(c, d);
   std::unique_ptr<DiagnosticsWriter> out;
   hdf5_locked([&] { out = std::make_unique<DiagnosticsWriter>(dir, c, "bemcapsule quasi-steady"); });
   TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));

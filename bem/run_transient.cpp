@@ -16,11 +16,7 @@ namespace caps::bem {
 void run_transient(const Case& c, const RunOptions& o) {
   const Dynamics d(c);
   Points x = d.mesh().x;
-  const double dt_req = c.bem.dt > 0 ? c.bem.dt : automatic_dt(c, d.min_edge());
-  // Whole steps per output interval, so samples fall exactly on k × output_interval.
-  const long per_sample = std::max(1L, static_cast<long>(std::ceil(c.run.output_interval / dt_req - 1e-9)));
-  const double dt = c.run.output_interval / per_sample;
-  const long steps = static_cast<long>(std::llround(c.run.t_end / dt));
+  const auto [dt, per_sample, steps] = plan_steps(c, d);
   const long per_snapshot = c.run.snapshot_interval > 0
                                 ? std::max(1L, std::lround(c.run.snapshot_interval / dt)) : 0;
   if (!o.quiet)
