@@ -47,8 +47,12 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
   const Dynamics d(c);
   Points x = d.mesh().x;
   const auto [dt, per_sample, steps] = plan_steps(c, d);
-  std::unique_ptr<DiagnosticsWriter> out;
-  hdf5_locked([&] { out = std::make_unique<DiagnosticsWriter>(dir, c, "bemcapsule quasi-steady"); });
+  // Closing the file is an HDF5 call too, also when an exception unwinds this height.
+  struct LockedDelete {
+    void operator()(DiagnosticsWriter* w) const { hdf5_locked([w] { delete w; }); }
+  };
+  std::unique_ptr<DiagnosticsWriter, LockedDelete> out;
+  hdf5_locked([&] { out.reset(new DiagnosticsWriter(dir, c, "bemcapsule quasi-steady")); });
   TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));
   std::deque<Monitor> hist;
   QuasiSteadyRow row;
