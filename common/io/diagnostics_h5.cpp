@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -11,6 +13,17 @@
 namespace caps {
 
 namespace h5 {
+
+std::string step_name(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "step_%06d", index);
+  return buf;
+}
+
+std::string shortest(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
 
 namespace {
 // The innermost HDF5 error description, for a more useful one-line message.

@@ -103,6 +103,19 @@ void write_dataset(hid_t loc, const std::string& name, hid_t mem_type,
 // Creates (or truncates) a file, or opens one read-write; silences HDF5's error printing.
 hid_t create_file(const std::filesystem::path& file);
 hid_t open_file(const std::filesystem::path& file);
+// Snapshot steps (membrane and flow writers): group names step_NNNNNN, the shortest text that
+// reads back as the same double, and truncation of the steps later than t (for resume).
+std::string step_name(int index);
+std::string shortest(double v);
+template <class Steps>
+void delete_steps_after(hid_t file, Steps& steps, double t, const std::filesystem::path& path) {
+  while (!steps.empty() && steps.back().t > t) {
+    const std::string name = step_name(steps.back().index);
+    check(H5Ldelete(file, name.c_str(), H5P_DEFAULT), path, "cannot delete " + name);
+    steps.pop_back();
+  }
+  check(H5Fflush(file, H5F_SCOPE_GLOBAL), path, "cannot flush");
+}
 }  // namespace h5
 
 }  // namespace caps

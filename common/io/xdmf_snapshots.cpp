@@ -13,16 +13,8 @@ namespace caps {
 
 namespace {
 
-std::string step_name(int index) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "step_%06d", index);
-  return buf;
-}
-
-std::string shortest(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
+using h5::shortest;
+using h5::step_name;
 
 bool valid_field_name(const std::string& s) {
   return !s.empty() && s != "x" && s != "tri" &&
@@ -144,12 +136,7 @@ void SnapshotWriter::write(double t, const Points& x, const std::vector<Triangle
 }
 
 void SnapshotWriter::truncate_after(double t) {
-  while (!steps_.empty() && steps_.back().t > t) {
-    const std::string name = step_name(steps_.back().index);
-    h5::check(H5Ldelete(file_, name.c_str(), H5P_DEFAULT), h5_path(), "cannot delete " + name);
-    steps_.pop_back();
-  }
-  h5::check(H5Fflush(file_, H5F_SCOPE_GLOBAL), h5_path(), "cannot flush");
+  h5::delete_steps_after(file_, steps_, t, h5_path());
   write_xdmf();
 }
 
