@@ -36,7 +36,22 @@ void FlowSolver::set_couette() {
   have_history = false;
 }
 
+void FlowSolver::set_viscosity(const Viscosity* mu, double tolerance) {
+  mu_ = mu;
+  viscous_tol_ = tolerance;
+  if (mu_ && !viscous_solve_) {
+    viscous_solve_ = std::make_unique<ViscousSolve>(g_);
+    stress_div_ = std::make_unique<StressDivergence>(g_);
+    wall_term_ = std::make_unique<Velocity>(g_);
+    zero_ = std::make_unique<Velocity>(g_);
+  }
+}
+
 void FlowSolver::step(double dt, const Velocity& f) {
+  if (mu_) {
+    step_variable(dt, f);
+    return;
+  }
   const double rho = props_.rho, mu = props_.mu;
   const double a = rho / dt, b = 0.5 * mu;
   {
@@ -81,6 +96,57 @@ void FlowSolver::step(double dt, const Velocity& f) {
   solve_p_.solve(0.0, -1.0, rhs_p_, phi_);
   add_gradient(phi_, -1.0 / a, u);
   for (std::size_t m = 0; m < p.data.size(); ++m) p.data[m] += phi_.data[m] - b * div_.data[m];
+  sw.reset();
+
+  std::swap(N_prev, N_);
+  dt_prev = dt;
+  have_history = true;
+}
+
+void FlowSolver::step_variable(double dt, const Velocity& f) {
+  const double rho = props_.rho, a = rho / dt;
+  const double U = props_.U_top;
+  {
+    Stopwatch sw(timers.advection);
+    advection(u, N_, adv_work_);
+  }
+  if (!have_history) {
+    N_prev = N_;
+    dt_prev = dt;
+  }
+  const double r = dt / dt_prev, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
+  std::optional<Stopwatch> sw;
+  sw.emplace(timers.viscous);
+  // rhs = a uⁿ − ρ AB2(N) + ½ ∇·τ(uⁿ; U) + ½ (wall part of ∇·τ(u*; U)) + f − ∇pⁿ, the wall
+  // part being ∇·τ of the zero field with the top wall moving.
+  stress_div_->apply(*mu_, u, lap_, U);
+  Velocity& wall = *wall_term_;
+  stress_div_->apply(*mu_, *zero_, wall, U);
+  struct Comp {
+    Field *q, *N, *Np, *rhs, *lap, *wall;
+    const Field* f;
+  };
+  Comp comps[3] = {{&u.u, &N_.u, &N_prev.u, &rhs_.u, &lap_.u, &wall.u, &f.u},
+                   {&u.v, &N_.v, &N_prev.v, &rhs_.v, &lap_.v, &wall.v, &f.v},
+                   {&u.w, &N_.w, &N_prev.w, &rhs_.w, &lap_.w, &wall.w, &f.w}};
+  for (Comp& c : comps) {
+    const std::size_t n = c.q->data.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m)
+      c.rhs->data[m] = a * c.q->data[m] - rho * (c1 * c.N->data[m] + c0 * c.Np->data[m]) +
+                       0.5 * (c.lap->data[m] + c.wall->data[m]) + c.f->data[m];
+  }
+  add_gradient(p, -1.0, rhs_);
+  // u* starts from uⁿ (stored in u).
+  last_viscous_iterations = viscous_solve_->solve(a, 0.5, *mu_, rhs_, u, viscous_tol_);
+  sw.emplace(timers.poisson);
+
+  divergence(u, div_);
+  for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p_.data[m] = a * div_.data[m];
+  solve_p_.solve(0.0, -1.0, rhs_p_, phi_);
+  add_gradient(phi_, -1.0 / a, u);
+  for (std::size_t m = 0; m < p.data.size(); ++m)
+    p.data[m] += phi_.data[m] - 0.5 * mu_->centre.data[m] * div_.data[m];
   sw.reset();
 
   std::swap(N_prev, N_);

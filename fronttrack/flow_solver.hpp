@@ -12,6 +12,8 @@
 #include "grid.hpp"
 #include "operators.hpp"
 #include "step_timers.hpp"
+#include "viscosity.hpp"
+#include "viscous_solve.hpp"
 
 namespace caps::ft {
 
@@ -28,6 +30,10 @@ class FlowSolver {
   // Advances u, p by dt with the body-force density f (force per volume on the faces).
   void step(double dt, const Velocity& f);
   StepTimers timers;
+  // Variable viscosity for the following steps (nullptr: the uniform μ of the properties). The
+  // object must outlive its use; its values may change between steps.
+  void set_viscosity(const Viscosity* mu, double tolerance = 1e-9);
+  int last_viscous_iterations = 0;  // conjugate-gradient iterations of the last step (λ ≠ 1)
 
   const Grid& grid() const { return g_; }
   Velocity u;
@@ -45,6 +51,12 @@ class FlowSolver {
   Velocity N_, rhs_, lap_;
   Field div_, phi_, rhs_p_;
   AdvectionWork adv_work_;
+  const Viscosity* mu_ = nullptr;
+  double viscous_tol_ = 1e-9;
+  std::unique_ptr<ViscousSolve> viscous_solve_;
+  std::unique_ptr<StressDivergence> stress_div_;
+  std::unique_ptr<Velocity> wall_term_, zero_;
+  void step_variable(double dt, const Velocity& f);
 };
 
 }  // namespace caps::ft

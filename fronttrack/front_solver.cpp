@@ -37,6 +37,20 @@ FrontSolver::FrontSolver(const Case& c)
   flow_.set_couette();
   min_edge_ = INFINITY;
   for (const auto& e : mesh_.edges()) min_edge_ = std::min(min_edge_, (X[e[0]] - X[e[1]]).norm());
+  if (c.particle.viscosity_ratio != 1.0) {
+    const Grid& g = flow_.grid();
+    indicator_ = std::make_unique<IndicatorFunction>(g);
+    I_ = std::make_unique<Field>(g, g.ny);
+    mu_ = std::make_unique<Viscosity>(g);
+    update_viscosity(X);
+    flow_.set_viscosity(mu_.get(), c.fronttrack.viscous_tolerance);
+  }
+}
+
+void FrontSolver::update_viscosity(const Points& Xh) {
+  Stopwatch sw(flow_.timers.indicator);
+  indicator_->compute(mesh_, Xh, *I_);
+  mu_->set_from_indicator(*I_, flow_.properties().mu, case_.particle.viscosity_ratio);
 }
 
 void FrontSolver::step(double dt) {
@@ -61,6 +75,7 @@ void FrontSolver::step(double dt) {
     spread(stencils_, F, f_);
     interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions
   }
+  if (mu_) update_viscosity(Xh);  // μ^{n+½}
   flow_.step(dt, f_);
   {
     Stopwatch sw(tm.spread_interp);
@@ -90,8 +105,10 @@ double FrontSolver::automatic_dt() const {
   const double umax = std::max(max_speed(flow_.u), flow_.properties().U_top);
   const double adv = case_.fronttrack.cfl * h / umax;
   // Membrane limit on the grid scale: the front cannot resolve finer than the kernel width.
+  const double lambda = case_.particle.viscosity_ratio;
   const double mem = case_.fronttrack.safety * kMembraneStability * case_.particle.capillary *
-                     std::max(h, min_edge_) / case_.flow.shear_rate;
+                     std::min(1.0, 0.5 * (1.0 + lambda)) * std::max(h, min_edge_) /
+                     case_.flow.shear_rate;
   return std::min(adv, mem);
 }
 

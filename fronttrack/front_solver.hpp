@@ -5,12 +5,16 @@
 //   uⁿ⁺¹ = NavierStokes(uⁿ, f)                   (flow_solver.hpp)
 //   Xⁿ⁺¹ = Xⁿ + Δt · ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½})  (drops: plus the tangential mesh relaxation)
 // Second order in time for the front and the fluid.
+// λ ≠ 1: the indicator function of X^{n+½} (indicator.hpp) gives μ^{n+½} = μ_m[1 + (λ − 1)I] for
+// the variable-viscosity Crank–Nicolson step (flow_solver.hpp).
 #include <memory>
 
 #include "flow_solver.hpp"
 #include "io/case_file.hpp"
 #include "membrane/interface_force.hpp"
+#include "indicator.hpp"
 #include "spread_interp.hpp"
+#include "viscosity.hpp"
 
 namespace caps::ft {
 
@@ -29,6 +33,9 @@ class FrontSolver {
   const SurfaceMesh& mesh() const { return mesh_; }
   FlowSolver& flow() { return flow_; }
   const FlowSolver& flow() const { return flow_; }
+  // λ ≠ 1: the indicator and viscosity of the last step (nullptr for λ = 1).
+  const Field* indicator() const { return I_.get(); }
+  const Viscosity* viscosity() const { return mu_.get(); }
   Points X;      // current node positions
   double t = 0;  // current time
   long steps = 0;
@@ -41,12 +48,17 @@ class FrontSolver {
   Velocity f_;  // body force buffer
   DeltaStencils stencils_;  // reused each step (no re-allocation)
   double min_edge_;
+  std::unique_ptr<IndicatorFunction> indicator_;
+  std::unique_ptr<Field> I_;
+  std::unique_ptr<Viscosity> mu_;
+  void update_viscosity(const Points& Xh);
 };
 
 // Limit of the explicit membrane coupling, dt ≤ C ε Δ/γ̇ (capsules; Ca for drops), Δ the
 // larger of the grid spacing and the shortest edge. Measured (NH, ε = 0.05, Δ = a/4, level 3,
 // t = 2): D is unchanged to 1e-4 for dt up to 2εΔ and 20% off at 4εΔ; with the default
-// [fronttrack] safety = 0.5 the automatic step is εΔ.
+// [fronttrack] safety = 0.5 the automatic step is εΔ. For λ < 1 the limit is scaled by (1 + λ)/2,
+// the mean of the two viscosities that damp the membrane's fastest mode.
 inline constexpr double kMembraneStability = 2.0;
 
 }  // namespace caps::ft

@@ -1,4 +1,4 @@
-// ftcapsule: the front-tracking finite-difference solver (production code, λ = 1).
+// ftcapsule: the front-tracking finite-difference solver (production code).
 #include <omp.h>
 
 #include <cstdio>
@@ -13,7 +13,8 @@ const char* kHelp = R"(usage: ftcapsule run CASE.toml [options]
 
 Front-tracking solver: incompressible Navier–Stokes on a staggered grid, periodic in x and z,
 walls at y = 0 (at rest) and y = L_y (moving at γ̇ L_y), with the capsule or drop membrane
-as a front of triangles coupled by Peskin's 4-point cosine kernel. λ = 1.
+as a front of triangles coupled by Peskin's 4-point cosine kernel. Any viscosity ratio λ:
+for λ ≠ 1 the viscosity follows the front's indicator function.
 
 options:
   --out DIR          output folder (default: out): diagnostics.h5, snapshots.{h5,xdmf},
@@ -39,9 +40,6 @@ int main(int argc, char** argv) {
       return 0;
     }
     const caps::Case c = caps::load_case(cl.case_path, cl.overrides);
-    if (c.particle.viscosity_ratio != 1.0)
-      throw caps::CaseError(cl.case_path + ": particle.viscosity_ratio: ftcapsule supports only 1 "
-                            "(variable viscosity is not implemented yet)");
     if (!c.flow.wall)
       throw caps::CaseError(cl.case_path + ": flow.wall: ftcapsule always has walls (set true)");
     const int threads = cl.threads > 0 ? cl.threads : c.run.threads;

@@ -48,6 +48,8 @@ int run(const Case& c, const RunOptions& o) {
   DiagnosticsWriter out(o.out_dir, c, "ftcapsule", resumed);
   out.add_extra_scalar("dt");
   out.add_extra_scalar("max_divergence");
+  const bool variable = c.particle.viscosity_ratio != 1.0;
+  if (variable) out.add_extra_scalar("viscous_iterations");  // CG iterations of the last step
   if (resumed) out.truncate_after(next_sample - 0.5 * c.run.output_interval);
   std::unique_ptr<SnapshotWriter> snaps;
   std::unique_ptr<FlowSnapshotWriter> flow_snaps;  // x–y and y–z slices through the centroid
@@ -81,6 +83,7 @@ int run(const Case& c, const RunOptions& o) {
                                         c.flow.shear_rate);
       d.extras["dt"] = dt;
       d.extras["max_divergence"] = max_abs_divergence(s.flow().u);
+      if (variable) d.extras["viscous_iterations"] = s.flow().last_viscous_iterations;
       out.append(d);
       next_sample += c.run.output_interval;
     }
@@ -119,9 +122,9 @@ int run(const Case& c, const RunOptions& o) {
   if (!o.quiet && tm.steps > 0) {
     const double n = static_cast<double>(tm.steps);
     std::fprintf(stderr, "ftcapsule: %ld steps, %.4f s/step: advection %.4f, viscous %.4f, poisson %.4f, "
-                 "membrane %.4f, spread/interp %.4f, front %.4f\n", tm.steps, tm.total() / n,
-                 tm.advection / n, tm.viscous / n, tm.poisson / n, tm.membrane / n,
-                 tm.spread_interp / n, tm.front / n);
+                 "membrane %.4f, spread/interp %.4f, front %.4f, indicator %.4f\n", tm.steps,
+                 tm.total() / n, tm.advection / n, tm.viscous / n, tm.poisson / n, tm.membrane / n,
+                 tm.spread_interp / n, tm.front / n, tm.indicator / n);
   }
   return 0;
 }

@@ -127,11 +127,12 @@ double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>&
   return acc[0] * X.w[0] + acc[1] * X.w[1] + acc[2] * X.w[2] + acc[3] * X.w[3];
 }
 
-// Folds a y stencil at the walls by the odd reflection of the no-slip ghost cells. Cell-centred
-// points (faces = false) mirror j ↔ −1 − j and j ↔ 2ny − 1 − j; face points mirror j ↔ −j and
-// j ↔ 2ny − j, and the wall faces themselves (v = 0) are dropped. The folded stencil still spans
-// at most four consecutive points. Returns the weight folded from beyond the top wall.
-double fold_at_walls(Stencil1D& st, int ny, bool faces) {
+// Folds a y stencil at the walls by the odd reflection of the no-slip ghost cells (sign = −1)
+// or by an even one (sign = +1, cell-centred points only). Cell-centred points (faces = false)
+// mirror j ↔ −1 − j and j ↔ 2ny − 1 − j; face points mirror j ↔ −j and j ↔ 2ny − j, and the
+// wall faces themselves (v = 0) are dropped. The folded stencil still spans at most four
+// consecutive points. Returns the weight folded from beyond the top wall.
+double fold_at_walls(Stencil1D& st, int ny, bool faces, double sign = -1.0) {
   std::array<double, 8> w{};  // points st.i0 − 2 .. st.i0 + 5 after folding
   const int base = st.i0 - 2;
   double top = 0.0;
@@ -143,12 +144,12 @@ double fold_at_walls(Stencil1D& st, int ny, bool faces) {
     if (faces ? j <= 0 : j < 0) {
       if (faces && j == 0) continue;
       j = faces ? -j : -1 - j;
-      wt = -wt;
+      wt *= sign;
     } else if (faces ? j >= ny : j > ny - 1) {
       if (faces && j == ny) continue;
       top += st.w[m];
       j = faces ? 2 * ny - j : 2 * ny - 1 - j;
-      wt = -wt;
+      wt *= sign;
     }
     w[j - base] += wt;
     lo = std::min(lo, j);
@@ -175,7 +176,7 @@ void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode
   for (int i = 0; i < count; ++i) {
     if (!X[i].allFinite())
       throw std::runtime_error("front node " + std::to_string(i) + " has a non-finite position");
-    const double eta = X[i].y() / dy, gap = m == WallMode::Mirror ? 0.25 : 2.0;
+    const double eta = X[i].y() / dy, gap = m == WallMode::Keep2Cells ? 2.0 : 0.25;
     if (!(eta >= gap && eta <= grid.ny - gap)) {
       std::ostringstream msg;
       msg << "front node at y = " << X[i].y() << " is within " << gap
@@ -201,6 +202,9 @@ void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode
     if (m == WallMode::Mirror) {
       fold_at_walls(sy[0], g.ny, true);
       top_ghost[i] = fold_at_walls(sy[1], g.ny, false);
+    } else if (m == WallMode::NeumannGradient) {
+      fold_at_walls(sy[0], g.ny, true, -1.0);
+      fold_at_walls(sy[1], g.ny, false, +1.0);
     }
     // A y-face node exactly 2 dy below the top wall would reach the wall face j = ny with
     // weight φ(2) = 0: shift the stencil down one point so the wall face is never touched.

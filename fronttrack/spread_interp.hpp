@@ -11,8 +11,9 @@
 // Interpolation then sees the velocity field the Navier–Stokes solver itself extends into the
 // wall (with u_wall = U at the top), and spreading, the adjoint, returns the folded part of a
 // force with the opposite sign. Nodes must stay above 0.25 dy from a wall. WallMode::Keep2Cells
-// refuses nodes closer than 2 dy instead (for scalars such as the indicator, whose reflection
-// is even).
+// refuses nodes closer than 2 dy instead. WallMode::NeumannGradient folds the vector of a
+// gradient ∇I of a scalar with ∂I/∂y = 0 at the walls (the indicator function, indicator.hpp):
+// even reflection for the cell-centred x and z components, odd for the y-face component.
 //
 // Spreading is deterministic and independent of the number of OpenMP threads (bit for bit): the
 // work is split by output y plane, and every plane sums its nodes in one fixed order.
@@ -27,7 +28,7 @@ namespace caps::ft {
 
 // Where a scalar lives on the MAC cell; a YFace field has ny + 1 planes, the others ny.
 enum class Loc { Centre, XFace, YFace, ZFace };
-enum class WallMode { Mirror, Keep2Cells };
+enum class WallMode { Mirror, Keep2Cells, NeumannGradient };
 
 // Kernel weights of a set of nodes, computed once and reusable for several transfers at the same
 // positions (e.g. the indicator and the force at one time level). Keep one object and assign()

@@ -7,8 +7,9 @@ namespace caps::ft {
 
 struct StepTimers {
   double advection = 0, viscous = 0, poisson = 0, membrane = 0, spread_interp = 0, front = 0;
+  double indicator = 0;  // λ ≠ 1: indicator function and viscosity fields
   long steps = 0;
-  double total() const { return advection + viscous + poisson + membrane + spread_interp + front; }
+  double total() const { return advection + viscous + poisson + membrane + spread_interp + front + indicator; }
 };
 
 class Stopwatch {

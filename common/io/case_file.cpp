@@ -64,6 +64,7 @@ void visit_keys(C& c, F&& f) {
   f("fronttrack", "dt", c.fronttrack.dt, nonneg);
   f("fronttrack", "cfl", c.fronttrack.cfl, pos);
   f("fronttrack", "safety", c.fronttrack.safety, pos);
+  f("fronttrack", "viscous_tolerance", c.fronttrack.viscous_tolerance, pos);
   f("bem", "mode", c.bem.mode, Rule{.choices = kModes});
   f("bem", "heights", c.bem.heights, pos);
   f("bem", "dt", c.bem.dt, nonneg);

@@ -43,6 +43,7 @@ struct FrontTrackParams {
   std::array<int, 3> cells{96, 96, 48};           // grid cells, > 0
   double dt = 0.0;                                // 0: automatic
   double cfl = 0.3, safety = 0.5;                 // > 0
+  double viscous_tolerance = 1e-9;                // λ ≠ 1: relative residual of the viscous solve, > 0
 };
 
 struct BemParams {
