@@ -48,6 +48,7 @@ void write_checkpoint(const std::filesystem::path& file, const FrontSolver& s, d
     put(f, "v", fl.u.v.data, tmp);
     put(f, "w", fl.u.w.data, tmp);
     put(f, "p", fl.p.data, tmp);
+    put(f, "p_prev", fl.p_prev.data, tmp);
     put(f, "Nu", fl.N_prev.u.data, tmp);
     put(f, "Nv", fl.N_prev.v.data, tmp);
     put(f, "Nw", fl.N_prev.w.data, tmp);
@@ -71,6 +72,7 @@ bool read_checkpoint(const std::filesystem::path& file, FrontSolver& s, double& 
   get(f, "v", fl.u.v.data, file);
   get(f, "w", fl.u.w.data, file);
   get(f, "p", fl.p.data, file);
+  get(f, "p_prev", fl.p_prev.data, file);
   get(f, "Nu", fl.N_prev.u.data, file);
   get(f, "Nv", fl.N_prev.v.data, file);
   get(f, "Nw", fl.N_prev.w.data, file);

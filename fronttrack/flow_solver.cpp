@@ -1,6 +1,7 @@
 #include "flow_solver.hpp"
 
 #include <optional>
+#include <stdexcept>
 
 #include "operators.hpp"
 
@@ -10,6 +11,7 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
     : u(g),
       p(g, g.ny),
       N_prev(g),
+      p_prev(g, g.ny),
       g_(g),
       props_(props),
       // Estimate plans are deterministic: a resumed run then repeats an uninterrupted one bitwise.
@@ -36,8 +38,11 @@ void FlowSolver::set_couette() {
   have_history = false;
 }
 
-void FlowSolver::set_viscosity(const Viscosity* mu, double tolerance) {
-  mu_ = mu;
+void FlowSolver::set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance) {
+  if ((mu_n == nullptr) != (mu_np1 == nullptr))
+    throw std::invalid_argument("FlowSolver::set_viscosity: give both μⁿ and μⁿ⁺¹ or neither");
+  mu_n_ = mu_n;
+  mu_ = mu_np1;
   viscous_tol_ = tolerance;
   if (mu_ && !viscous_solve_) {
     viscous_solve_ = std::make_unique<ViscousSolve>(g_);
@@ -117,9 +122,9 @@ void FlowSolver::step_variable(double dt, const Velocity& f) {
   const double r = dt / dt_prev, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
   std::optional<Stopwatch> sw;
   sw.emplace(timers.viscous);
-  // rhs = a uⁿ − ρ AB2(N) + ½ ∇·τ(uⁿ; U) + ½ (wall part of ∇·τ(u*; U)) + f − ∇pⁿ, the wall
-  // part being ∇·τ of the zero field with the top wall moving.
-  stress_div_->apply(*mu_, u, lap_, U);
+  // rhs = a uⁿ − ρ AB2(N) + ½ ∇·τ(μⁿ, uⁿ; U) + ½ (wall part of ∇·τ(μⁿ⁺¹, u*; U)) + f − ∇pⁿ,
+  // the wall part being ∇·τ of the zero field with the top wall moving.
+  stress_div_->apply(*mu_n_, u, lap_, U);
   Velocity& wall = *wall_term_;
   stress_div_->apply(*mu_, *zero_, wall, U);
   struct Comp {
@@ -135,6 +140,15 @@ void FlowSolver::step_variable(double dt, const Velocity& f) {
     for (std::size_t m = 0; m < n; ++m)
       c.rhs->data[m] = a * c.q->data[m] - rho * (c1 * c.N->data[m] + c0 * c.Np->data[m]) +
                        0.5 * (c.lap->data[m] + c.wall->data[m]) + c.f->data[m];
+  }
+  // Pressure predictor extrapolated in time, pⁿ + r(pⁿ − pⁿ⁻¹), so that the increment φ is
+  // O(Δt²): the splitting error of a variable μ, Δt ∇·(μ ∇∇φ)/ρ − μ∇(Δt ∇²φ/ρ), is not a
+  // gradient and acts on the interface where the Laplace pressure moves with the particle.
+  if (!have_history) p_prev = p;
+  for (std::size_t m = 0; m < p.data.size(); ++m) {
+    const double pn = p.data[m];
+    p.data[m] = pn + r * (pn - p_prev.data[m]);
+    p_prev.data[m] = pn;
   }
   add_gradient(p, -1.0, rhs_);
   // u* starts from uⁿ (stored in u).

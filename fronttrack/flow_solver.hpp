@@ -1,11 +1,19 @@
 #pragma once
-// Incompressible Navier–Stokes on the MAC grid (constant ρ, μ; λ = 1), one step:
+// Incompressible Navier–Stokes on the MAC grid (constant ρ; uniform μ unless set), one step:
 //   1. predictor, Crank–Nicolson viscosity and Adams–Bashforth-2 advection:
 //        (ρ/Δt − (μ/2)∇²) u* = (ρ/Δt) uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] − ∇pⁿ + (μ/2)∇²uⁿ + f,
 //      r = Δtⁿ/Δtⁿ⁻¹, solved per component by FFT in x, z + tridiagonal in y (fft_solver.hpp);
 //   2. projection: ∇²φ = (ρ/Δt)∇·u* (Neumann walls), u = u* − (Δt/ρ)∇φ;
 //   3. pressure update in rotational form: pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*.
 // Walls: u = w = 0 at y = 0; u = U, w = 0 at y = L_y; v = 0 on both.
+// Variable viscosity (λ ≠ 1, set_viscosity): the viscous term is the full ∇·[μ(∇u + ∇uᵀ)]
+// (viscosity.hpp), Crank–Nicolson with each half at its own time level,
+//   ½ ∇·[μⁿ⁺¹(∇u* + ∇u*ᵀ)] + ½ ∇·[μⁿ(∇uⁿ + ∇uⁿᵀ)],
+// so that each velocity field meets the viscosity jump where its own interface is (μ of the
+// midpoint front applied to uⁿ puts a spurious stress on a moving interface). The predictor is
+// solved by preconditioned conjugate gradients (viscous_solve.hpp); the rotational pressure
+// update uses the local cell-centre μⁿ⁺¹, pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u* (exact for uniform μ, a
+// consistent O(Δt) pressure correction otherwise).
 #include <memory>
 
 #include "fft_solver.hpp"
@@ -30,9 +38,9 @@ class FlowSolver {
   // Advances u, p by dt with the body-force density f (force per volume on the faces).
   void step(double dt, const Velocity& f);
   StepTimers timers;
-  // Variable viscosity for the following steps (nullptr: the uniform μ of the properties). The
-  // object must outlive its use; its values may change between steps.
-  void set_viscosity(const Viscosity* mu, double tolerance = 1e-9);
+  // Variable viscosity for the following steps: μⁿ and μⁿ⁺¹ of each step (nullptr: the uniform μ
+  // of the properties). The objects must outlive their use; their values change between steps.
+  void set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance = 1e-9);
   int last_viscous_iterations = 0;  // conjugate-gradient iterations of the last step (λ ≠ 1)
 
   const Grid& grid() const { return g_; }
@@ -41,6 +49,7 @@ class FlowSolver {
   const FluidProperties& properties() const { return props_; }
   // State for checkpoints: the advection history and the previous step.
   Velocity N_prev;
+  Field p_prev;  // λ ≠ 1: pⁿ⁻¹ of the pressure extrapolation
   double dt_prev = 0.0;
   bool have_history = false;
 
@@ -51,7 +60,7 @@ class FlowSolver {
   Velocity N_, rhs_, lap_;
   Field div_, phi_, rhs_p_;
   AdvectionWork adv_work_;
-  const Viscosity* mu_ = nullptr;
+  const Viscosity *mu_n_ = nullptr, *mu_ = nullptr;  // μⁿ, μⁿ⁺¹
   double viscous_tol_ = 1e-9;
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;

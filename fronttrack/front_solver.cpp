@@ -41,16 +41,17 @@ FrontSolver::FrontSolver(const Case& c)
     const Grid& g = flow_.grid();
     indicator_ = std::make_unique<IndicatorFunction>(g);
     I_ = std::make_unique<Field>(g, g.ny);
-    mu_ = std::make_unique<Viscosity>(g);
-    update_viscosity(X);
-    flow_.set_viscosity(mu_.get(), c.fronttrack.viscous_tolerance);
+    mu_n_ = std::make_unique<Viscosity>(g);
+    mu_np1_ = std::make_unique<Viscosity>(g);
+    update_viscosity(X, *mu_np1_);
+    flow_.set_viscosity(mu_n_.get(), mu_np1_.get(), c.fronttrack.viscous_tolerance);
   }
 }
 
-void FrontSolver::update_viscosity(const Points& Xh) {
+void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
   Stopwatch sw(flow_.timers.indicator);
-  indicator_->compute(mesh_, Xh, *I_);
-  mu_->set_from_indicator(*I_, flow_.properties().mu, case_.particle.viscosity_ratio);
+  indicator_->compute(mesh_, Xs, *I_);
+  mu.set_from_indicator(*I_, flow_.properties().mu, case_.particle.viscosity_ratio);
 }
 
 void FrontSolver::step(double dt) {
@@ -75,7 +76,12 @@ void FrontSolver::step(double dt) {
     spread(stencils_, F, f_);
     interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions
   }
-  if (mu_) update_viscosity(Xh);  // μ^{n+½}
+  if (mu_n_) {
+    update_viscosity(X, *mu_n_);
+    Points Xp(X.size());  // predicted Xⁿ⁺¹
+    for (std::size_t n = 0; n < X.size(); ++n) Xp[n] = X[n] + dt * U0[n];
+    update_viscosity(Xp, *mu_np1_);
+  }
   flow_.step(dt, f_);
   {
     Stopwatch sw(tm.spread_interp);

@@ -5,8 +5,9 @@
 //   uⁿ⁺¹ = NavierStokes(uⁿ, f)                   (flow_solver.hpp)
 //   Xⁿ⁺¹ = Xⁿ + Δt · ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½})  (drops: plus the tangential mesh relaxation)
 // Second order in time for the front and the fluid.
-// λ ≠ 1: the indicator function of X^{n+½} (indicator.hpp) gives μ^{n+½} = μ_m[1 + (λ − 1)I] for
-// the variable-viscosity Crank–Nicolson step (flow_solver.hpp).
+// λ ≠ 1: the indicator functions (indicator.hpp) of Xⁿ and of the predicted front
+// Xⁿ + Δt I[uⁿ](Xⁿ) give μⁿ and μⁿ⁺¹ = μ_m[1 + (λ − 1)I] for the two halves of the
+// variable-viscosity Crank–Nicolson step (flow_solver.hpp).
 #include <memory>
 
 #include "flow_solver.hpp"
@@ -35,7 +36,7 @@ class FrontSolver {
   const FlowSolver& flow() const { return flow_; }
   // λ ≠ 1: the indicator and viscosity of the last step (nullptr for λ = 1).
   const Field* indicator() const { return I_.get(); }
-  const Viscosity* viscosity() const { return mu_.get(); }
+  const Viscosity* viscosity() const { return mu_np1_.get(); }
   Points X;      // current node positions
   double t = 0;  // current time
   long steps = 0;
@@ -50,8 +51,8 @@ class FrontSolver {
   double min_edge_;
   std::unique_ptr<IndicatorFunction> indicator_;
   std::unique_ptr<Field> I_;
-  std::unique_ptr<Viscosity> mu_;
-  void update_viscosity(const Points& Xh);
+  std::unique_ptr<Viscosity> mu_n_, mu_np1_;
+  void update_viscosity(const Points& X, Viscosity& mu);
 };
 
 // Limit of the explicit membrane coupling, dt ≤ C ε Δ/γ̇ (capsules; Ca for drops), Δ the

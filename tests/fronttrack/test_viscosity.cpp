@@ -147,7 +147,7 @@ TEST_P(LayeredCouette, IsExactAndIsReached) {
   // (i) The exact profile is a fixed point of the discrete step (harmonic edge means).
   {
     FlowSolver fs(L.g, {0.05, 1.0, L.U});
-    fs.set_viscosity(&mu, 1e-13);
+    fs.set_viscosity(&mu, &mu, 1e-13);
     fs.set_couette();
     for (int j = 0; j < L.g.ny; ++j)
       for (int k = 0; k < L.g.nz; ++k)
@@ -159,7 +159,7 @@ TEST_P(LayeredCouette, IsExactAndIsReached) {
   // like exp(−π² μ_min t/(ρ L_y²)), below 1e-10 by t = 4 for μ_min = 0.2, ρ = 0.05.
   {
     FlowSolver fs(L.g, {0.05, 1.0, L.U});
-    fs.set_viscosity(&mu, 1e-13);
+    fs.set_viscosity(&mu, &mu, 1e-13);
     fs.set_couette();
     for (int s = 0; s < 400; ++s) fs.step(0.01, f);
     EXPECT_LT(L.error(fs.u), 1e-10);
