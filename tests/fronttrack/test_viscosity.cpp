@@ -156,12 +156,14 @@ TEST_P(LayeredCouette, IsExactAndIsReached) {
     EXPECT_LT(L.error(fs.u), 1e-12);
   }
   // (ii) From the single-fluid Couette start the flow relaxes onto it: the slowest mode decays
-  // like exp(−π² μ_min t/(ρ L_y²)), below 1e-10 by t = 4 for μ_min = 0.2, ρ = 0.05.
+  // like exp(−π² μ t/(ρ L_y²)), e^−24 by t = 1 for μ ≥ 0.2, ρ = 0.05, L_y = 2. Δt is small
+  // enough that Crank–Nicolson also damps the stiffest mode, by (a − b)/(a + b) ≈ −0.85 a step
+  // with a = ρ/Δt = 50, b = ½ μ_max 4/Δy² ≤ 640.
   {
     FlowSolver fs(L.g, {0.05, 1.0, L.U});
     fs.set_viscosity(&mu, &mu, 1e-13);
     fs.set_couette();
-    for (int s = 0; s < 400; ++s) fs.step(0.01, f);
+    for (int s = 0; s < 1000; ++s) fs.step(0.001, f);
     EXPECT_LT(L.error(fs.u), 1e-10);
   }
 }
