@@ -46,6 +46,7 @@ configure_file(common/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/caps/
 add_subdirectory(common)
 add_subdirectory(bem)
 add_subdirectory(fronttrack)
+add_subdirectory(validation/analysis)
 
 enable_testing()
 add_subdirectory(tests)

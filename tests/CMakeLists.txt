@@ -1,6 +1,6 @@
 # One GoogleTest file per module: tests/common/test_<module>.cpp, tests/bem/..., tests/fronttrack/...
 include(GoogleTest)
-foreach(part common bem fronttrack)
+foreach(part common bem fronttrack validation)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/test_*.cpp)
   if(NOT _tests)
     continue()
@@ -17,6 +17,9 @@ foreach(part common bem fronttrack)
     if(TARGET caps_bem)  # the cross-method comparison runs the boundary-element solver too
       target_link_libraries(${target} PRIVATE caps_bem)
     endif()
+  endif()
+  if(part STREQUAL "validation" AND TARGET caps_analysis)
+    target_link_libraries(${target} PRIVATE caps_analysis)
   endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

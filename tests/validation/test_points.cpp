@@ -1,0 +1,58 @@
+// Quasi-steady points from a transient series (validation/analysis/points.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "points.hpp"
+
+using namespace caps;
+using namespace caps::analysis;
+
+namespace {
+
+// yc = 1.2 + 0.05 t; every velocity carries an oscillation of period 2.5 on top of its mean.
+DiagnosticsSeries rising(double t_end = 40.0, double dt = 0.05) {
+  DiagnosticsSeries d;
+  const double w = 2 * std::numbers::pi / 2.5;
+  for (int k = 0; k * dt <= t_end + 1e-9; ++k) {
+    const double t = k * dt;
+    d.series["t"].push_back(t);
+    d.series["yc"].push_back(1.2 + 0.05 * t);
+    d.series["vy"].push_back(0.05 + 0.01 * std::sin(w * t));
+    d.series["v_slip"].push_back(0.1 + 0.02 * std::cos(w * t));
+    d.series["D"].push_back(0.5);
+    d.series["phi"].push_back(0.3);
+    Mat3 s = Mat3::Zero();
+    s(1, 1) = -2.0;
+    d.S_mem.push_back(s);
+    d.S_vrat.push_back(Mat3::Zero());
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(CrossingPoint, WindowMeanRemovesThePatternOscillation) {
+  const DiagnosticsSeries d = rising();
+  Point p;
+  ASSERT_TRUE(crossing_point(d, 2.0, {}, p));
+  EXPECT_NEAR(p.t, 16.0, 1e-9);  // 1.2 + 0.05 · 16 = 2
+  EXPECT_DOUBLE_EQ(p.h, 2.0);
+  // One full period of samples (51 with both ends): the mean is off by at most one sample's
+  // share of the amplitude, 0.01/51.
+  EXPECT_NEAR(p.v_lat, 0.05, 0.01 / 40);
+  EXPECT_NEAR(p.v_slip, 0.1, 0.02 / 40);
+  EXPECT_DOUBLE_EQ(p.S22_mem, -2.0);
+  EXPECT_EQ(p.samples, 51);
+  EXPECT_EQ(p.source, "crossing");
+}
+
+TEST(CrossingPoint, SkipsTheTransientAndTheEnds) {
+  const DiagnosticsSeries d = rising();
+  Point p;
+  EXPECT_FALSE(crossing_point(d, 1.3, {}, p));   // crossed at t = 2 < t_min = 5
+  EXPECT_FALSE(crossing_point(d, 3.15, {}, p));  // crossed at t = 39: window runs past t_end
+  EXPECT_FALSE(crossing_point(d, 5.0, {}, p));   // never reached
+  EXPECT_TRUE(crossing_point(d, 1.3, {.t_min = 0.0, .window = 2.5}, p));
+}

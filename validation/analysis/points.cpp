@@ -1,0 +1,145 @@
+#include "points.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace caps::analysis {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string text(const DiagnosticsSeries& d, const std::string& key) {
+  const auto it = d.attributes.find(key);
+  return it == d.attributes.end() ? std::string() : it->second;
+}
+
+double number(const DiagnosticsSeries& d, const std::string& key, double fallback) {
+  try {
+    return std::stod(text(d, key));
+  } catch (const std::exception&) {
+    return fallback;
+  }
+}
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+}  // namespace
+
+std::string RunParams::physics_key() const {
+  std::string k = type;
+  if (type == "capsule") {
+    k += " " + law;
+    if (law == "skalak") k += " C=" + fmt(C);
+    if (law == "evans-skalak") k += " A=" + fmt(A);
+  }
+  return k + " capillary=" + fmt(capillary) + " lambda=" + fmt(lambda);
+}
+
+RunParams run_params(const DiagnosticsSeries& d) {
+  RunParams p;
+  p.solver = text(d, "solver");
+  p.version = text(d, "version");
+  p.type = text(d, "particle.type");
+  p.law = text(d, "particle.law");
+  p.C = number(d, "particle.C", 1.0);
+  p.A = number(d, "particle.A", 3.0);
+  p.capillary = number(d, "particle.capillary", kNaN);
+  p.lambda = number(d, "particle.viscosity_ratio", kNaN);
+  p.h0 = number(d, "particle.h0", kNaN);
+  p.reynolds = number(d, "flow.reynolds", kNaN);
+  p.mesh_level = static_cast<int>(number(d, "particle.mesh_level", -1));
+  p.cells = text(d, "fronttrack.cells");
+  p.domain = text(d, "fronttrack.domain");
+  return p;
+}
+
+bool crossing_point(const DiagnosticsSeries& d, double h, const CrossingOptions& o, Point& out) {
+  const std::size_t n = d.samples();
+  if (n < 2) return false;
+  const auto& t = d.at("t");
+  const auto& y = d.at("yc");
+  std::size_t k = 0;
+  while (k + 1 < n && t[k] < o.t_min) ++k;
+  for (; k + 1 < n; ++k)
+    if ((y[k] - h) * (y[k + 1] - h) <= 0.0 && y[k] != y[k + 1]) break;
+  if (k + 1 >= n) return false;
+  const double s = (h - y[k]) / (y[k + 1] - y[k]);
+  const double tc = t[k] + s * (t[k + 1] - t[k]);
+  const double slack = 1e-9 * o.window;  // sampling times carry rounding
+  const double lo = tc - 0.5 * o.window - slack, hi = tc + 0.5 * o.window + slack;
+  if (lo + 2 * slack < std::max(o.t_min, t.front()) || hi - 2 * slack > t.back()) return false;
+
+  Point p;
+  p.h = h;
+  p.t = tc;
+  p.source = "crossing";
+  p.tank_treading_period = kNaN;
+  const auto& vy = d.at("vy");
+  const auto& vs = d.at("v_slip");
+  const auto& D = d.at("D");
+  const auto& phi = d.at("phi");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (t[i] < lo || t[i] > hi) continue;
+    p.v_lat += vy[i];
+    p.v_slip += vs[i];
+    p.D += D[i];
+    p.phi += phi[i];
+    p.S22_mem += d.S_mem[i](1, 1);
+    p.S22_vrat += d.S_vrat[i](1, 1);
+    ++p.samples;
+  }
+  if (p.samples == 0) return false;
+  const double m = 1.0 / p.samples;
+  p.v_lat *= m;
+  p.v_slip *= m;
+  p.D *= m;
+  p.phi *= m;
+  p.S22_mem *= m;
+  p.S22_vrat *= m;
+  out = p;
+  return true;
+}
+
+std::vector<Point> quasi_steady_points(const DiagnosticsSeries& d, const std::filesystem::path& dir) {
+  std::vector<Point> out;
+  if (!d.quasi_steady) return out;
+  // Final (yc, S22_vrat) of every per-height history.
+  std::vector<std::pair<double, double>> vrat;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const auto name = e.path().filename().string();
+    if (!e.is_directory() || name.rfind("h_", 0) != 0) continue;
+    const auto file = e.path() / "diagnostics.h5";
+    if (!std::filesystem::exists(file)) continue;
+    const DiagnosticsSeries hd = read_diagnostics(file);
+    if (hd.samples() == 0) continue;
+    vrat.emplace_back(hd.at("yc").back(), hd.S_vrat.back()(1, 1));
+  }
+  const QuasiSteadyTable& q = *d.quasi_steady;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    Point p;
+    p.h = q.h[i];
+    p.v_lat = q.v_lat[i];
+    p.v_slip = q.v_slip[i];
+    p.D = q.D[i];
+    p.phi = q.phi[i];
+    p.S22_mem = q.S_mem[i](1, 1);
+    p.tank_treading_period = q.tank_treading_period[i];
+    p.converged = q.converged[i] != 0 ? 1 : 0;
+    p.samples = 1;
+    p.source = "quasi-steady";
+    double best = 0.05;  // the held height drifts by far less than this
+    for (const auto& [yc, s] : vrat)
+      if (std::abs(yc - p.h) < best) best = std::abs(yc - p.h), p.S22_vrat = s;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace caps::analysis

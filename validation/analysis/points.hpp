@@ -1,0 +1,49 @@
+#pragma once
+// Quasi-steady points of a run: the rows of a boundary-element /quasi_steady table, or, for a
+// transient run (front tracking or BEM), window means taken where the centroid passes a height.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/diagnostics_read.hpp"
+
+namespace caps::analysis {
+
+// The case parameters a comparison matches on, read from the root attributes.
+struct RunParams {
+  std::string solver, version, type, law;
+  double C = 1, A = 3, capillary = 0, lambda = 1, h0 = 0, reynolds = 0;
+  int mesh_level = 0;
+  std::string cells, domain;  // front-tracking grid, as written (e.g. "[96, 96, 48]")
+  bool front_tracking() const { return solver == "ftcapsule"; }
+  // (type, law, C or A, capillary, λ) as one string: equal keys are matched runs.
+  std::string physics_key() const;
+};
+RunParams run_params(const DiagnosticsSeries& d);
+
+struct Point {
+  double h = 0, v_lat = 0, v_slip = 0, D = 0, phi = 0;
+  double S22_mem = 0, S22_vrat = 0;
+  double tank_treading_period;  // NaN when unknown
+  int converged = -1;           // BEM steadiness test: 1 / 0; −1 for a window mean
+  double t = 0;                 // time of the last sample (table) or of the crossing (window)
+  int samples = 0;              // samples averaged (window mean); 1 for a table row
+  std::string source;           // "quasi-steady" or "crossing"
+};
+
+struct CrossingOptions {
+  double t_min = 5.0;   // ignore the release transient before this time
+  double window = 2.5;  // averaging window centred on the crossing (the membrane-pattern period)
+};
+
+// The first passage of yc through h at t ≥ t_min (upwards or downwards), with every quantity
+// averaged over the samples within window/2 of the crossing time. false when the run does not
+// cross h there or the window does not fit within [t_min, t_end].
+bool crossing_point(const DiagnosticsSeries& d, double h, const CrossingOptions& o, Point& out);
+
+// Every row of /quasi_steady; S22_vrat from the matching DIR/h_<h>/diagnostics.h5 (nearest
+// final height), 0 at λ = 1.
+std::vector<Point> quasi_steady_points(const DiagnosticsSeries& d, const std::filesystem::path& dir);
+
+}  // namespace caps::analysis
