@@ -1,0 +1,194 @@
+"""Validation suites: which case file runs with which solver and overrides, per paper figure.
+
+Each suite is a list of Run; run_suite.py executes them. `smoke` is tiny (CI), `standard` is the
+reduced-resolution reproduction whose results are committed, `paper` uses the paper's
+resolution (hours; defined, not run routinely).
+"""
+from dataclasses import dataclass, field
+
+CASES = "validation/cases"
+
+
+@dataclass(frozen=True)
+class Resolution:
+    bem_level: int           # icosphere level of the boundary-element runs
+    ft_level: int            # icosphere level of the front-tracking membrane
+    ft_cells: str            # TOML array
+    ft_domain: str           # TOML array
+    bem_t: float             # quasi-steady: longest run at one height
+    ft_t: float              # front-tracking release runs
+    transient_t: float       # the Figs. 2-4 release from h0 = 1.2
+    eps: tuple               # capsule ε sweep (Figs. 5-9)
+    ca: tuple                # drop Ca sweep (Figs. 6-8)
+    heights: str             # quasi-steady heights, TOML array
+    lambdas: tuple           # λ ≠ 1 values (Figs. 10-11)
+    beta_eps: tuple          # ε of the β(ε) points at h = 1.5 (Fig. 11(b))
+    law_eps: tuple           # ε of the membrane-law comparison (Fig. 12)
+    conv_bem_levels: tuple   # mesh convergence
+    conv_ft_cells: tuple     # grid convergence (TOML arrays, on 10 × 10 × 5)
+    t_min: float             # analysis: end of the release transient
+    window: float            # analysis: averaging window at a crossing
+
+
+RESOLUTION = {
+    "smoke": Resolution(
+        bem_level=2, ft_level=2, ft_cells="[32, 20, 16]", ft_domain="[8.0, 5.0, 4.0]",
+        bem_t=3.0, ft_t=6.0, transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
+        heights="[1.5, 2.0, 3.0]", lambdas=(3.0,), beta_eps=(), law_eps=(0.3,),
+        conv_bem_levels=(1, 2), conv_ft_cells=("[16, 16, 8]", "[24, 24, 12]"),
+        t_min=2.0, window=1.0),
+    "standard": Resolution(
+        bem_level=3, ft_level=3, ft_cells="[48, 48, 24]", ft_domain="[10.0, 10.0, 5.0]",
+        bem_t=10.0, ft_t=25.0, transient_t=30.0, eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
+        ca=(0.05, 0.1, 0.2, 0.3), heights="[1.5, 2.0, 2.5, 3.0]", lambdas=(2.0, 3.0, 5.0),
+        beta_eps=(0.05, 0.3, 0.6), law_eps=(0.1, 0.3, 0.6),
+        conv_bem_levels=(2, 3), conv_ft_cells=("[32, 32, 16]", "[48, 48, 24]", "[64, 64, 32]"),
+        t_min=4.0, window=2.5),
+    "paper": Resolution(
+        bem_level=4, ft_level=5, ft_cells="[96, 96, 48]", ft_domain="[10.0, 10.0, 5.0]",
+        bem_t=20.0, ft_t=50.0, transient_t=50.0,
+        eps=(0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8), ca=(0.05, 0.1, 0.2, 0.3, 0.4),
+        heights="[1.5, 1.75, 2.0, 2.5, 3.0, 3.5]", lambdas=(0.5, 2.0, 3.0, 5.0, 10.0),
+        beta_eps=(0.05, 0.2, 0.3, 0.45, 0.6), law_eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
+        conv_bem_levels=(3, 4, 5), conv_ft_cells=("[48, 48, 24]", "[64, 64, 32]", "[96, 96, 48]"),
+        t_min=5.0, window=2.5),
+}
+
+
+@dataclass
+class Run:
+    id: str
+    figure: str
+    case: str
+    solver: str                      # "bemcapsule" | "ftcapsule"
+    sets: dict = field(default_factory=dict)
+
+    def overrides(self):
+        return [f"{k}={v}" for k, v in sorted(self.sets.items())]
+
+
+def _num(x):
+    return f"{x:g}"
+
+
+def runs(suite):
+    """All runs of a suite, in execution order (the longest first is left to the runner)."""
+    if suite not in RESOLUTION:
+        raise KeyError(suite)
+    r = RESOLUTION[suite]
+    bem = {"particle.mesh_level": r.bem_level, "run.t_end": _num(r.bem_t),
+           "bem.heights": r.heights}
+    ft = {"particle.mesh_level": r.ft_level, "fronttrack.cells": r.ft_cells,
+          "fronttrack.domain": r.ft_domain, "run.t_end": _num(r.ft_t)}
+    out = []
+
+    # Figs. 2-4: NH capsule, ε = 0.6, released at h0 = 1.2 (and 1.5, 2.0 for Fig. 4).
+    case = f"{CASES}/fig02_04_nh_eps0.6_h1.2.toml"
+    out.append(Run("fig03_ft_h1.2", "fig03_04", case, "ftcapsule",
+                   {**ft, "run.t_end": _num(r.transient_t), "run.snapshot_interval": 0}))
+    for h0 in (1.5, 2.0):
+        out.append(Run(f"fig04_ft_h{h0}", "fig03_04", case, "ftcapsule",
+                       {**ft, "particle.h0": h0, "run.t_end": _num(r.transient_t / 2),
+                        "run.snapshot_interval": 0}))
+    for wall in ("true", "false"):
+        out.append(Run(f"fig03_bem_{'wall' if wall == 'true' else 'free'}", "fig03_04", case,
+                       "bemcapsule", {"particle.mesh_level": r.bem_level, "flow.wall": wall,
+                                      "run.t_end": _num(r.transient_t), "run.snapshot_interval": 0}))
+    out.append(Run("fig04_bem_qs", "fig03_04", case, "bemcapsule",
+                   {**bem, "bem.mode": "quasi-steady", "bem.tolerance": 0.005}))
+
+    # Figs. 5, 7, 8, 9: NH capsule ε sweep at λ = 1.
+    case = f"{CASES}/fig05_07_08_09_nh_capsule_eps_sweep.toml"
+    for e in r.eps:
+        out.append(Run(f"fig05_bem_eps{_num(e)}", "fig05_07_08_09", case, "bemcapsule",
+                       {**bem, "particle.capillary": e}))
+        out.append(Run(f"fig05_ft_eps{_num(e)}", "fig05_07_08_09", case, "ftcapsule",
+                       {**ft, "particle.capillary": e}))
+
+    # Figs. 6, 7(c) inset, 8(c): drop Ca sweep at λ = 1.
+    case = f"{CASES}/fig06_07_08_drop_ca_sweep.toml"
+    for c in r.ca:
+        out.append(Run(f"fig06_bem_drop_ca{_num(c)}", "fig06_07_08", case, "bemcapsule",
+                       {**bem, "particle.capillary": c}))
+        out.append(Run(f"fig06_ft_drop_ca{_num(c)}", "fig06_07_08", case, "ftcapsule",
+                       {**ft, "particle.capillary": c}))
+
+    # Figs. 10, 11: viscosity ratio. ε = 0.1 at every height (Fig. 10(c), (d)); ε = 0.3 and the
+    # β(ε) points at h = 1.5 (Figs. 10(a), 11); a drop at Ca = 0.2, h = 1.5 (Fig. 10(b)).
+    case = f"{CASES}/fig10_11_viscosity_ratio.toml"
+    for lam in r.lambdas:
+        L = _num(lam)
+        out.append(Run(f"fig10_bem_eps0.1_lam{L}", "fig10_11", case, "bemcapsule",
+                       {**bem, "particle.capillary": 0.1, "particle.viscosity_ratio": lam}))
+        out.append(Run(f"fig10_ft_eps0.1_lam{L}", "fig10_11", case, "ftcapsule",
+                       {**ft, "particle.capillary": 0.1, "particle.viscosity_ratio": lam}))
+        for e in sorted(set((0.3,) + tuple(r.beta_eps)) - {0.1}):
+            out.append(Run(f"fig10_bem_eps{_num(e)}_lam{L}_h1.5", "fig10_11", case, "bemcapsule",
+                           {**bem, "bem.heights": "[1.5]", "particle.capillary": e,
+                            "particle.viscosity_ratio": lam}))
+        out.append(Run(f"fig10_bem_drop_ca0.2_lam{L}", "fig10_11", case, "bemcapsule",
+                       {**bem, "bem.heights": "[1.5]", "particle.type": "drop",
+                        "particle.capillary": 0.2, "particle.viscosity_ratio": lam}))
+    # λ = 1 partners at h = 1.5 that the ε sweep does not already hold.
+    for e in sorted(set((0.3,) + tuple(r.beta_eps)) - set(r.eps)):
+        out.append(Run(f"fig10_bem_eps{_num(e)}_lam1_h1.5", "fig10_11", case, "bemcapsule",
+                       {**bem, "bem.heights": "[1.5]", "particle.capillary": e,
+                        "particle.viscosity_ratio": 1.0}))
+    if 0.2 not in r.ca:
+        out.append(Run("fig10_bem_drop_ca0.2_lam1", "fig10_11", case, "bemcapsule",
+                       {**bem, "bem.heights": "[1.5]", "particle.type": "drop",
+                        "particle.capillary": 0.2, "particle.viscosity_ratio": 1.0}))
+
+    # Fig. 12: membrane laws at h = 1.5 (NH comes from the ε sweep).
+    case = f"{CASES}/fig12_membrane_laws.toml"
+    laws = {"sk_c1": {"particle.law": "skalak", "particle.C": 1.0},
+            "sk_c10": {"particle.law": "skalak", "particle.C": 10.0},
+            "es_a3": {"particle.law": "evans-skalak", "particle.A": 3.0}}
+    for name, law in laws.items():
+        for e in r.law_eps:
+            out.append(Run(f"fig12_bem_{name}_eps{_num(e)}", "fig12", case, "bemcapsule",
+                           {**bem, **law, "bem.heights": "[1.5]", "particle.capillary": e}))
+            out.append(Run(f"fig12_ft_{name}_eps{_num(e)}", "fig12", case, "ftcapsule",
+                           {**ft, **law, "particle.capillary": e}))
+
+    # Mesh and grid convergence.
+    case = f"{CASES}/convergence_nh_eps0.1.toml"
+    for lv in r.conv_bem_levels:
+        out.append(Run(f"conv_bem_level{lv}", "convergence", case, "bemcapsule",
+                       {"particle.mesh_level": lv, "run.t_end": _num(max(r.bem_t, 4.0))}))
+    for cells in r.conv_ft_cells:
+        n = cells.strip("[]").split(",")[0].strip()
+        out.append(Run(f"conv_ft_grid{n}", "convergence", case, "ftcapsule",
+                       {"particle.capillary": 0.3, "particle.mesh_level": r.ft_level,
+                        "fronttrack.cells": cells, "run.t_end": 4}))
+    return out
+
+
+# Rough single-thread cost per unit time t' (seconds), measured on the project's 2-core machine
+# with other jobs running: boundary elements per held height (or per transient run) by mesh
+# level; front tracking on the 48 × 48 × 24 grid, scaled as (cells)^0.81 (the paper grid runs
+# at ≈ 14 core-seconds per t').
+BEM_COST = {0: 0.005, 1: 0.02, 2: 0.13, 3: 1.9, 4: 40.0, 5: 660.0}
+BEM_VISCOUS_FACTOR = 3.7   # λ ≠ 1: GMRES on the second-kind equation
+FT_COST_48 = 2.6
+
+
+def _parse_array(text):
+    return [float(v) for v in text.strip("[]").split(",")]
+
+
+def estimate_seconds(run, case_values):
+    """Estimated single-thread seconds of a run; case_values: the case file's defaults that a
+    run's overrides do not replace (mode, heights, t_end, mesh level, cells, λ)."""
+    v = {**case_values, **{k: str(x) for k, x in run.sets.items()}}
+    t_end = float(v.get("run.t_end", 50))
+    level = int(v.get("particle.mesh_level", 5))
+    lam = float(v.get("particle.viscosity_ratio", 1))
+    if run.solver == "bemcapsule":
+        n = len(_parse_array(v.get("bem.heights", "[1.5]"))) if v.get("bem.mode") == "quasi-steady" else 1
+        return n * t_end * BEM_COST[level] * (BEM_VISCOUS_FACTOR if lam != 1 else 1)
+    if lam != 1:
+        return 1.0  # rejected at start while ftcapsule takes λ = 1 only
+    cells = _parse_array(v.get("fronttrack.cells", "[96, 96, 48]"))
+    ncell = cells[0] * cells[1] * cells[2]
+    return t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** 0.81
