@@ -273,10 +273,17 @@ int analyze(const Options& o) {
   //    a run with the same physics, so that the two methods meet at the same h.
   for (Run& r : runs) {
     if (!r.has_data || r.d.quasi_steady) continue;
-    std::set<double> targets(o.heights.begin(), o.heights.end());
+    std::vector<double> targets;
     for (const Run& q : runs)
       if (q.has_data && q.d.quasi_steady && q.p.physics_key() == r.p.physics_key())
-        for (const Point& pt : q.points) targets.insert(pt.h);
+        for (const Point& pt : q.points) targets.push_back(pt.h);
+    // A default height within 0.02 of a held one would repeat it.
+    for (double h : o.heights)
+      if (std::none_of(targets.begin(), targets.end(),
+                       [&](double x) { return std::abs(x - h) < 0.02; }))
+        targets.push_back(h);
+    std::sort(targets.begin(), targets.end());
+    targets.erase(std::unique(targets.begin(), targets.end()), targets.end());
     for (double h : targets) {
       Point pt;
       if (crossing_point(r.d, h, o.crossing, pt)) r.points.push_back(pt);
@@ -428,6 +435,20 @@ int analyze(const Options& o) {
         j.key("fit");
         write_fit(j, f, free_b ? std::vector<std::string>{"eps_cr", "intercept"}
                                : std::vector<std::string>{"eps_cr"});
+        // (4.18) with the fitted parameters at the heights of the set, for plotting.
+        j.key("curve").begin_object();
+        std::vector<double> eg;
+        for (double x = 0.01; x <= 0.8 + 1e-9; x += 0.01) eg.push_back(x);
+        j.field("capillary", eg);
+        for (double hh : std::set<double>(h.begin(), h.end())) {
+          std::vector<double> c;
+          for (double x : eg)
+            c.push_back(f.converged ? theory::capsule_lateral_velocity(x, hh, f.p[0], free_b ? f.p[1] : 0.0) : kNaN);
+          char hb[32];
+          std::snprintf(hb, sizeof hb, "%.4g", hh);
+          j.field(std::string("h=") + hb, c);
+        }
+        j.end_object();
         j.end_object();
       }
     }
@@ -461,6 +482,12 @@ int analyze(const Options& o) {
     j.field("resolution", r0.resolution).field("lambda", l).field("v_lat", v);
     j.key("fit");
     write_fit(j, f, {"v_lat_lambda1", "beta"});
+    std::vector<double> lg, vg;  // (4.19) with the fitted V₁ and β
+    for (double x = 0.1; x <= *ls.rbegin() + 1e-9; x += 0.05) {
+      lg.push_back(x);
+      vg.push_back(theory::viscosity_ratio_correction(f.p[0], f.p[1], x));
+    }
+    j.key("curve").begin_object().field("lambda", lg).field("v_lat", vg).end_object();
     j.end_object();
   }
   j.end_array();
