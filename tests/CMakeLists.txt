@@ -30,3 +30,12 @@ foreach(solver bemcapsule ftcapsule)
     add_test(NAME Cli.${solver} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:${solver}>)
   endif()
 endforeach()
+
+# End-to-end validation: the smoke suite of validation/run_suite.py, its analysis and report.
+# The report needs Debian's python3 with numpy, matplotlib and h5py (scripts/setup.sh).
+find_program(CAPS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(CAPS_PYTHON3 AND TARGET caps_analyze AND TARGET bemcapsule AND TARGET ftcapsule)
+  add_test(NAME Validation.smoke
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/smoke_suite.sh ${CAPS_PYTHON3} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Validation.smoke PROPERTIES TIMEOUT 600 PROCESSORS 2)
+endif()

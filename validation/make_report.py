@@ -23,6 +23,11 @@ LABEL = {"bem": "BEM", "ft": "FT"}
 MARKERS = "osD^v<>pP*X"
 
 
+def legend(ax, **kw):
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
+
+
 def kind(run):
     return "ft" if run["params"]["solver"] == "ftcapsule" else "bem"
 
@@ -168,7 +173,7 @@ def build(rep):
         ax[1].set(xlabel="t'", ylabel="V/γ̇a", title="(b) lateral and slip velocity")
         ax[2].set(xlabel="t'", ylabel="y_c/a", title="(b, inset) centre height")
         for x in ax:
-            x.legend(fontsize=6)
+            legend(x, fontsize=6)
         rep.save(fig, "fig03.png", "Fig. 3: D, V_lat, V_slip and y_c against time (BEM 'free': "
                                    "unbounded shear).")
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
@@ -186,8 +191,8 @@ def build(rep):
                 line_theory(ax[0], th["h"], c["v_correlation_0.15"], "(4.18), ε_cr = 0.15, intercept 0")
         ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="Fig. 4: V_lat(h); squares: BEM held")
         ax[1].set(xlabel="h/a", ylabel="D", title="Fig. 4 inset: D(h)")
-        ax[0].legend(fontsize=7)
-        ax[1].legend(fontsize=7)
+        legend(ax[0], fontsize=7)
+        legend(ax[1], fontsize=7)
         rep.save(fig, "fig04.png", "Fig. 4: migration velocity and deformation against height "
                                    "for several starts.")
         rows = [[r["id"], r["summary"].get("t_end"), r["summary"].get("h_end"),
@@ -221,8 +226,8 @@ def build(rep):
     ax[0].set(xlabel="ε", ylabel="D", ylim=(0, 0.8))
     ax[1].set(xlabel="ε", ylabel="φ (deg)")
     ax[2].set(xlabel="ε", ylabel="tank-treading period (last full turn)")
-    ax[0].legend(fontsize=6)
-    ax[2].legend(fontsize=6)
+    legend(ax[0], fontsize=6)
+    legend(ax[2], fontsize=6)
     rep.save(fig, "fig05.png", "Fig. 5: D, φ and tank-treading period (BEM only) against ε.")
 
     # ---- Fig. 6 -------------------------------------------------------------------------------
@@ -248,7 +253,7 @@ def build(rep):
     ax[3].axhline(v["drop_v_slip_shapira_haber"], color="k", ls="--", lw=1, label="drop (4.7)")
     for i, (t, yl) in enumerate((("(a)", "D"), ("(b)", "φ (deg)"), ("(c)", "V_lat/γ̇a"), ("(d)", "V_slip/γ̇a"))):
         ax[i].set(xlabel="ε or Ca", ylabel=yl, title=t, xlim=(0, 0.8))
-        ax[i].legend(fontsize=6)
+        legend(ax[i], fontsize=6)
     ax[0].set_ylim(0, 0.8)
     ax[2].set_ylim(0, 0.1)
     rep.save(fig, "fig06.png", "Fig. 6: D, φ, V_lat and V_slip against capillary number at h/a = 1.5.")
@@ -277,8 +282,8 @@ def build(rep):
                                      ("(c) dashed: (4.6) with own D", "D(a/h)²", "V_lat"),
                                      ("(d)", "(a/h)²", "V_slip"))):
         ax[i].set(title=t, xlabel=xl, ylabel=yl)
-    ax[0].legend(fontsize=5)
-    ax[3].legend(fontsize=5)
+    legend(ax[0], fontsize=5)
+    legend(ax[3], fontsize=5)
     rep.save(fig, "fig07.png", "Fig. 7: D against (a/h)³, V_lat against (a/h)² and D(a/h)², V_slip "
                                "against (a/h)² (open markers: drops).")
 
@@ -312,7 +317,7 @@ def build(rep):
     ax[2].set(xlabel="S₂₂(a/h)²", ylabel="V_lat", title="(c) drops")
     ax[3].set(xlabel="ε or Ca", ylabel="S₂₂ at h/a = 1.5", title="(d) circles capsule, squares drop")
     for x in ax[:3]:
-        x.legend(fontsize=5)
+        legend(x, fontsize=5)
     rep.save(fig, "fig08.png", "Fig. 8 (and 10(d) for λ ≠ 1 in (b)): simulated V_lat against the "
                                "stresslet theory (4.17).")
     rows = []
@@ -357,7 +362,7 @@ def build(rep):
     ax[1].set(xlabel="ε", ylabel="V_lat (h/a)²", title="(a, inset)")
     ax[2].set(xlabel="ε", ylabel="V_lat", title="(b, c) dashed: (4.18) fitted ε_cr; dotted/dash-dot: 0.125/0.175",
               xlim=(0, 0.8))
-    ax[0].legend(fontsize=6)
+    legend(ax[0], fontsize=6)
     rep.save(fig, "fig09.png", "Fig. 9: V_lat(h/a)^1.35 and V_lat(h/a)² against ε; (4.18) with the "
                                "fitted ε_cr (intercept 0) and with the paper's bounds.")
     rep.add("p", "ε_cr of (4.18) by GSL nonlinear least squares over the NH, λ = 1 points of each "
@@ -396,8 +401,8 @@ def build(rep):
                 ax[axi + 2].plot(lam, [-t[1]["S22_vrat"] for t in lst], "^:", color=COLOR[k], label=f"{LABEL[k]} −S₂₂ vrat")
         ax[axi].set(xlabel="λ", ylabel="V_lat", title=f"({'a' if typ == 'capsule' else 'b'}) {typ} {e:g}, h/a = 1.5")
         ax[axi + 2].set(xlabel="λ", ylabel="−S₂₂", title=f"({'a' if typ == 'capsule' else 'b'}, inset) {typ}")
-        ax[axi].legend(fontsize=6)
-        ax[axi + 2].legend(fontsize=6)
+        legend(ax[axi], fontsize=6)
+        legend(ax[axi + 2], fontsize=6)
     rep.save(fig, "fig10.png", "Fig. 10(a), (b): V_lat and the stresslet parts against λ at h/a = 1.5 "
                                "(ε = 0.3 capsule, Ca = 0.2 drop).")
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
@@ -416,7 +421,7 @@ def build(rep):
         ax[1].errorbar([e], [b], yerr=[ci if ci is not None else 0], fmt="o", color=COLOR[k])
     ax[0].set(xlabel="λ", ylabel="V_lat", title="Fig. 11(a): lines (4.19) fitted")
     ax[1].set(xlabel="ε", ylabel="β", title="Fig. 11(b): β(ε) at h/a = 1.5, 95% intervals")
-    ax[0].legend(fontsize=6)
+    legend(ax[0], fontsize=6)
     rep.save(fig, "fig11.png", "Fig. 11: V_lat against λ with the fitted (4.19), and β against ε.")
     rep.add("table", ["solver", "type", "law", "ε or Ca", "h/a", "λ values", "β", "± 95%",
                       "V_lat at λ = 1", "rms residual"], rows)
@@ -430,7 +435,7 @@ def build(rep):
         ax[1].plot([p["S22_a_over_h2"] for p in pts], [p["v_lat"] for p in pts], m, color=COLOR[k], label=f"{LABEL[k]} λ = {lam:g}")
     ax[0].set(xlabel="h/a", ylabel="V_lat", title="Fig. 10(c): ε = 0.1; dashed (4.17)")
     ax[1].set(xlabel="S₂₂(a/h)²", ylabel="V_lat", title="Fig. 10(d): ε = 0.1")
-    ax[0].legend(fontsize=6)
+    legend(ax[0], fontsize=6)
     rep.save(fig, "fig10cd.png", "Fig. 10(c), (d): simulated V_lat and the stresslet theory (4.17) "
                                  "at several λ, ε = 0.1.")
 
@@ -452,7 +457,7 @@ def build(rep):
         ax[1].plot([t[0] for t in lst], [t[1]["v_slip"] for t in lst], **sty)
     ax[0].set(xlabel="ε", ylabel="V_lat")
     ax[1].set(xlabel="ε", ylabel="V_slip")
-    ax[0].legend(fontsize=6)
+    legend(ax[0], fontsize=6)
     rep.save(fig, "fig12.png", "Fig. 12: V_lat and V_slip against ε for the membrane laws.")
 
     # ---- FT vs BEM ---------------------------------------------------------------------------

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# End to end: the smoke validation suite (validation/run_suite.py) from scratch, its analysis
+# and report, then a second invocation that must find every run current.
+# Usage: smoke_suite.sh PYTHON BUILD_DIR
+set -euo pipefail
+py=$1
+build=$(cd "$2" && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
+out=$build/validation_smoke
+rm -rf "$out"
+"$py" "$root/validation/run_suite.py" smoke --build "$build" --out "$out" --report "$out/report"
+for f in manifest.tsv suite.json analysis.json report/index.html report/report.md report/fig04.png report/fig08.png report/fig11.png; do
+  [ -s "$out/$f" ] || { echo "FAIL: $out/$f missing"; exit 1; }
+done
+second=$("$py" "$root/validation/run_suite.py" smoke --build "$build" --out "$out" --report "$out/report")
+runs=$(grep -c . "$out/manifest.tsv")
+current=$(grep -c "current " <<<"$second" || true)
+[ "$current" -eq $((runs - 1)) ] || { echo "FAIL: second invocation: $current of $((runs - 1)) runs current"; exit 1; }
+"$py" - "$out/analysis.json" <<'PY'
+import json, math, sys
+a = json.load(open(sys.argv[1]))
+fail = []
+runs = {r["id"]: r for r in a["runs"]}
+for r in a["runs"]:
+    if r["solver"] == "ftcapsule" and r.get("params", {}).get("lambda", 1) != 1 or (
+            r["solver"] == "ftcapsule" and "lam" in r["id"]):
+        if r["status"] not in ("ok", "unsupported"):
+            fail.append(f"{r['id']}: status {r['status']}")
+    elif r["status"] != "ok":
+        fail.append(f"{r['id']}: status {r['status']}")
+if abs(a["options"]["stresslet_coefficient"] - 9 / (64 * math.pi)) > 1e-9:  # written with 10 digits
+    fail.append("stresslet coefficient")
+# Boundary elements: a capsule or drop held above the wall migrates away from it, more slowly
+# the higher it is held; at λ = 1 the viscosity-ratio stresslet vanishes identically.
+for r in a["runs"]:
+    pts = [p for p in r.get("points", []) if p["source"] == "quasi-steady"]
+    if not pts:
+        continue
+    if any(not p["v_lat"] > 0 for p in pts):
+        fail.append(f"{r['id']}: V_lat <= 0")
+    v = [p["v_lat"] for p in sorted(pts, key=lambda p: p["h"])]
+    if any(b >= c for b, c in zip(v[1:], v)):
+        fail.append(f"{r['id']}: V_lat does not fall with h: {v}")
+    if r["params"]["lambda"] == 1 and any(p["S22_vrat"] != 0 for p in pts):
+        fail.append(f"{r['id']}: S22_vrat != 0 at lambda = 1")
+if not a["differences"]:
+    fail.append("no FT-vs-BEM differences")
+if not a["fits"]["power_laws"] or not a["fits"]["critical_capillary"]:
+    fail.append("missing fits")
+print("\n".join("FAIL: " + f for f in fail) or "smoke suite: analysis checks passed")
+sys.exit(1 if fail else 0)
+PY
