@@ -159,8 +159,13 @@ def execute(run, binary, out_dir, threads, log):
     return rec
 
 
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2
+        self.exit(2, f"run_suite: {message} (see --help)\n")
+
+
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap = Parser(description=__doc__.split("\n\n")[0])
     ap.add_argument("suite", choices=sorted(suites.RESOLUTION))
     ap.add_argument("--out", help="output folder (default out/validation/SUITE)")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="CMake build folder")
