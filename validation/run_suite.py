@@ -270,7 +270,10 @@ def main():
     }
     # The wall time of the invocation that executed every run (nothing current) is the suite's
     # cost; keep it when a later invocation only skips.
-    if len(ran) == len(runs) or "full_wall_s" not in previous:
+    if a.only:
+        suite_rec["full_wall_s"] = None  # a part of the suite says nothing about the whole
+        suite_rec["only"] = a.only
+    elif len(ran) == len(runs) or "full_wall_s" not in previous:
         suite_rec["full_wall_s"] = elapsed if len(ran) == len(runs) else None
     else:
         suite_rec["full_wall_s"] = previous["full_wall_s"]

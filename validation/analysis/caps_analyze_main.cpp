@@ -263,11 +263,18 @@ int analyze(const Options& o) {
       if (st == "ok") throw std::runtime_error(file.string() + ": missing for a run marked ok");
       continue;
     }
-    r.d = read_diagnostics(file);
+    try {
+      r.d = read_diagnostics(file);
+      if (r.d.quasi_steady) r.points = quasi_steady_points(r.d, r.dir);
+    } catch (const std::runtime_error& e) {
+      // A run that ended badly may have left a partial file: report it, keep going.
+      if (r.row.count("status") && r.row["status"] == "ok") throw;
+      r.error = e.what();
+      continue;
+    }
     r.p = run_params(r.d);
     r.resolution = resolution_of(r.p);
     r.has_data = true;
-    if (r.d.quasi_steady) r.points = quasi_steady_points(r.d, r.dir);
   }
   // 2. Transient runs: window means at the default heights and at every quasi-steady height of
   //    a run with the same physics, so that the two methods meet at the same h.
