@@ -31,6 +31,11 @@ foreach(solver bemcapsule ftcapsule)
   endif()
 endforeach()
 
+if(TARGET caps_analyze)
+  add_test(NAME Cli.caps_analyze
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/analyze_bad_input.sh $<TARGET_FILE:caps_analyze>)
+endif()
+
 # End-to-end validation: the smoke suite of validation/run_suite.py, its analysis and report.
 # The report needs Debian's python3 with numpy, matplotlib and h5py (scripts/setup.sh).
 find_program(CAPS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)

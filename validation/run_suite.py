@@ -2,7 +2,7 @@
 """Run a validation suite, analyse it with caps_analyze and write the report.
 
 usage: run_suite.py SUITE [--out DIR] [--build DIR] [--jobs N] [--threads N] [--report DIR]
-                          [--no-report] [--only SUBSTRING] [--list]
+                          [--no-report] [--only SUBSTRING]... [--list]
 
 SUITE is smoke, standard or paper (validation/suites.py). Every run gets OUT/runs/ID with the
 solver's output and run.json (hash, status, exit code, wall time). A run whose run.json has
@@ -175,7 +175,8 @@ def main():
     ap.add_argument("--report", help="report folder (default validation/report for standard "
                                      "and paper, OUT/report for smoke)")
     ap.add_argument("--no-report", action="store_true", help="stop after the analysis")
-    ap.add_argument("--only", help="run only the runs whose id contains this text")
+    ap.add_argument("--only", action="append",
+                    help="run only the runs whose id contains this text (repeatable: any of them)")
     ap.add_argument("--list", action="store_true", help="list the runs and their estimated cost")
     a = ap.parse_args()
     if a.jobs < 1 or a.threads < 0:
@@ -190,7 +191,7 @@ def main():
 
     runs = suites.runs(a.suite)
     if a.only:
-        runs = [r for r in runs if a.only in r.id]
+        runs = [r for r in runs if any(t in r.id for t in a.only)]
     cost = {r.id: suites.estimate_seconds(r, case_values(r.case)) for r in runs}
     total = sum(cost.values())
     if a.list:
@@ -272,7 +273,7 @@ def main():
     # cost; keep it when a later invocation only skips.
     if a.only:
         suite_rec["full_wall_s"] = None  # a part of the suite says nothing about the whole
-        suite_rec["only"] = a.only
+        suite_rec["only"] = " ".join(a.only)
     elif len(ran) == len(runs) or "full_wall_s" not in previous:
         suite_rec["full_wall_s"] = elapsed if len(ran) == len(runs) else None
     else:

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
+#include "io/diagnostics_h5.hpp"
 #include "points.hpp"
 
 using namespace caps;
@@ -55,4 +57,47 @@ TEST(CrossingPoint, SkipsTheTransientAndTheEnds) {
   EXPECT_FALSE(crossing_point(d, 3.15, {}, p));  // crossed at t = 39: window runs past t_end
   EXPECT_FALSE(crossing_point(d, 5.0, {}, p));   // never reached
   EXPECT_TRUE(crossing_point(d, 1.3, {.t_min = 0.0, .window = 2.5}, p));
+}
+
+// A quasi-steady run as bemcapsule writes it: the table in DIR/diagnostics.h5 and each height's
+// history in DIR/h_<h>/, where the viscosity-ratio stresslet S22_vrat comes from.
+TEST(QuasiSteadyPoints, TableRowsWithTheirHeightsViscousStresslet) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / "caps_qs_points";
+  fs::remove_all(dir);
+  Case c;
+  c.particle.viscosity_ratio = 3.0;
+  c.particle.capillary = 0.1;
+  const double heights[] = {1.5, 2.0}, vrat[] = {0.7, 1.1};
+  std::vector<QuasiSteadyRow> rows;
+  for (int k = 0; k < 2; ++k) {
+    DiagnosticsWriter hw(dir / (k == 0 ? "h_1.5" : "h_2"), c, "bemcapsule");
+    DiagnosticsSample s;
+    s.yc = heights[k] + 1e-4;  // the held centre drifts a little
+    s.S_vrat(1, 1) = vrat[k];
+    hw.append(s);
+    QuasiSteadyRow r;
+    r.h = s.yc;
+    r.v_lat = 0.03 / (k + 1);
+    r.converged = k == 0;
+    r.S_mem(1, 1) = -3.0 - k;
+    r.tank_treading_period = std::nan("");
+    rows.push_back(r);
+  }
+  {
+    DiagnosticsWriter w(dir, c, "bemcapsule quasi-steady");
+    w.write_quasi_steady(rows);
+  }
+  const DiagnosticsSeries d = read_diagnostics(dir / "diagnostics.h5");
+  const RunParams p = run_params(d);
+  EXPECT_EQ(p.lambda, 3.0);
+  EXPECT_EQ(p.physics_key(), "capsule neo-hookean capillary=0.1 lambda=3");
+  const auto pts = quasi_steady_points(d, dir);
+  ASSERT_EQ(pts.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_DOUBLE_EQ(pts[k].S22_vrat, vrat[k]);
+    EXPECT_DOUBLE_EQ(pts[k].S22_mem, -3.0 - k);
+    EXPECT_EQ(pts[k].converged, k == 0 ? 1 : 0);
+    EXPECT_EQ(pts[k].source, "quasi-steady");
+  }
 }
