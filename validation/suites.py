@@ -17,6 +17,7 @@ class Resolution:
     ft_domain: str           # TOML array
     bem_t: float             # quasi-steady: longest run at one height
     ft_t: float              # front-tracking release runs
+    ft_starts: tuple         # release heights h0 of the front-tracking sweeps
     transient_t: float       # the Figs. 2-4 release from h0 = 1.2
     eps: tuple               # capsule ε sweep (Figs. 5-9)
     ca: tuple                # drop Ca sweep (Figs. 6-8)
@@ -33,20 +34,20 @@ class Resolution:
 RESOLUTION = {
     "smoke": Resolution(
         bem_level=2, ft_level=2, ft_cells="[32, 20, 16]", ft_domain="[8.0, 5.0, 4.0]",
-        bem_t=3.0, ft_t=6.0, transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
+        bem_t=3.0, ft_t=6.0, ft_starts=(1.25,), transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
         heights="[1.5, 2.0, 3.0]", lambdas=(3.0,), beta_eps=(), law_eps=(0.3,),
         conv_bem_levels=(1, 2), conv_ft_cells=("[16, 16, 8]", "[24, 24, 12]"),
         t_min=2.0, window=1.0),
     "standard": Resolution(
-        bem_level=3, ft_level=3, ft_cells="[48, 48, 24]", ft_domain="[10.0, 10.0, 5.0]",
-        bem_t=10.0, ft_t=25.0, transient_t=30.0, eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
+        bem_level=3, ft_level=3, ft_cells="[64, 64, 32]", ft_domain="[10.0, 10.0, 5.0]",
+        bem_t=10.0, ft_t=25.0, ft_starts=(1.25, 2.25), transient_t=30.0, eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
         ca=(0.05, 0.1, 0.2, 0.3), heights="[1.5, 2.0, 2.5, 3.0]", lambdas=(2.0, 3.0, 5.0),
         beta_eps=(0.05, 0.3, 0.6), law_eps=(0.1, 0.3, 0.6),
         conv_bem_levels=(2, 3), conv_ft_cells=("[32, 32, 16]", "[48, 48, 24]", "[64, 64, 32]"),
         t_min=4.0, window=2.5),
     "paper": Resolution(
         bem_level=4, ft_level=5, ft_cells="[96, 96, 48]", ft_domain="[10.0, 10.0, 5.0]",
-        bem_t=20.0, ft_t=50.0, transient_t=50.0,
+        bem_t=20.0, ft_t=50.0, ft_starts=(1.25, 2.25), transient_t=50.0,
         eps=(0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8), ca=(0.05, 0.1, 0.2, 0.3, 0.4),
         heights="[1.5, 1.75, 2.0, 2.5, 3.0, 3.5]", lambdas=(0.5, 2.0, 3.0, 5.0, 10.0),
         beta_eps=(0.05, 0.2, 0.3, 0.45, 0.6), law_eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
@@ -102,16 +103,18 @@ def runs(suite):
     for e in r.eps:
         out.append(Run(f"fig05_bem_eps{_num(e)}", "fig05_07_08_09", case, "bemcapsule",
                        {**bem, "particle.capillary": e}))
-        out.append(Run(f"fig05_ft_eps{_num(e)}", "fig05_07_08_09", case, "ftcapsule",
-                       {**ft, "particle.capillary": e}))
+        for h0 in r.ft_starts:
+            out.append(Run(f"fig05_ft_eps{_num(e)}_h{_num(h0)}", "fig05_07_08_09", case,
+                           "ftcapsule", {**ft, "particle.capillary": e, "particle.h0": h0}))
 
     # Figs. 6, 7(c) inset, 8(c): drop Ca sweep at λ = 1.
     case = f"{CASES}/fig06_07_08_drop_ca_sweep.toml"
     for c in r.ca:
         out.append(Run(f"fig06_bem_drop_ca{_num(c)}", "fig06_07_08", case, "bemcapsule",
                        {**bem, "particle.capillary": c}))
-        out.append(Run(f"fig06_ft_drop_ca{_num(c)}", "fig06_07_08", case, "ftcapsule",
-                       {**ft, "particle.capillary": c}))
+        for h0 in r.ft_starts:
+            out.append(Run(f"fig06_ft_drop_ca{_num(c)}_h{_num(h0)}", "fig06_07_08", case,
+                           "ftcapsule", {**ft, "particle.capillary": c, "particle.h0": h0}))
 
     # Figs. 10, 11: viscosity ratio. ε = 0.1 at every height (Fig. 10(c), (d)); ε = 0.3 and the
     # β(ε) points at h = 1.5 (Figs. 10(a), 11); a drop at Ca = 0.2, h = 1.5 (Fig. 10(b)).
@@ -120,8 +123,10 @@ def runs(suite):
         L = _num(lam)
         out.append(Run(f"fig10_bem_eps0.1_lam{L}", "fig10_11", case, "bemcapsule",
                        {**bem, "particle.capillary": 0.1, "particle.viscosity_ratio": lam}))
-        out.append(Run(f"fig10_ft_eps0.1_lam{L}", "fig10_11", case, "ftcapsule",
-                       {**ft, "particle.capillary": 0.1, "particle.viscosity_ratio": lam}))
+        for h0 in r.ft_starts:
+            out.append(Run(f"fig10_ft_eps0.1_lam{L}_h{_num(h0)}", "fig10_11", case, "ftcapsule",
+                           {**ft, "particle.capillary": 0.1, "particle.viscosity_ratio": lam,
+                            "particle.h0": h0}))
         for e in sorted(set((0.3,) + tuple(r.beta_eps)) - {0.1}):
             out.append(Run(f"fig10_bem_eps{_num(e)}_lam{L}_h1.5", "fig10_11", case, "bemcapsule",
                            {**bem, "bem.heights": "[1.5]", "particle.capillary": e,
@@ -166,11 +171,12 @@ def runs(suite):
 
 # Rough single-thread cost per unit time t' (seconds), measured on the project's 2-core machine
 # with other jobs running: boundary elements per held height (or per transient run) by mesh
-# level; front tracking on the 48 × 48 × 24 grid, scaled as (cells)^0.81 (the paper grid runs
-# at ≈ 14 core-seconds per t').
-BEM_COST = {0: 0.005, 1: 0.02, 2: 0.13, 3: 1.9, 4: 40.0, 5: 660.0}
+# level (level 4 from validation/README.md; level 5 extrapolated); front tracking on the
+# 48 × 48 × 24 grid, scaled as cells^(4/3) (cells times steps; the paper grid at ≈ 14
+# core-seconds per t' fits).
+BEM_COST = {0: 0.005, 1: 0.02, 2: 0.13, 3: 1.6, 4: 44.0, 5: 1200.0}
 BEM_VISCOUS_FACTOR = 3.7   # λ ≠ 1: GMRES on the second-kind equation
-FT_COST_48 = 2.6
+FT_COST_48 = 1.1
 
 
 def _parse_array(text):
@@ -191,4 +197,4 @@ def estimate_seconds(run, case_values):
         return 1.0  # rejected at start while ftcapsule takes λ = 1 only
     cells = _parse_array(v.get("fronttrack.cells", "[96, 96, 48]"))
     ncell = cells[0] * cells[1] * cells[2]
-    return t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** 0.81
+    return t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** (4 / 3)

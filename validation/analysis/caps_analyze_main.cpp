@@ -50,7 +50,7 @@ struct Run {
   bool has_data = false;
   std::string error;
   DiagnosticsSeries d;
-  RunParams p;
+  CaseParams p;
   std::vector<Point> points;
   std::string resolution;
   std::string kind() const { return p.front_tracking() ? "ft" : "bem"; }
@@ -148,7 +148,7 @@ std::vector<Run> read_manifest(const fs::path& file) {
   return runs;
 }
 
-std::string resolution_of(const RunParams& p) {
+std::string resolution_of(const CaseParams& p) {
   std::string r = "mesh_level " + std::to_string(p.mesh_level) + " (" +
                   std::to_string(10 * (1 << (2 * p.mesh_level)) + 2) + " nodes)";
   if (p.front_tracking()) r = "grid " + p.cells + " on " + p.domain + ", " + r;
@@ -172,7 +172,7 @@ void write_fit(Json& j, const FitResult& f, const std::vector<std::string>& name
 }
 
 // Theory at one point (the same formulas as caps_summary).
-void write_point(Json& j, const Point& pt, const RunParams& p) {
+void write_point(Json& j, const Point& pt, const CaseParams& p) {
   const double h = pt.h, S22 = pt.S22_mem + pt.S22_vrat;
   auto safe = [](const std::function<double()>& f) {
     try {
@@ -272,7 +272,7 @@ int analyze(const Options& o) {
       r.error = e.what();
       continue;
     }
-    r.p = run_params(r.d);
+    r.p = case_params(r.d);
     r.resolution = resolution_of(r.p);
     r.has_data = true;
   }
@@ -313,7 +313,7 @@ int analyze(const Options& o) {
     for (const auto& [k, v] : r.row) j.field(k, v);
     j.field("has_data", r.has_data).field("error", r.error);
     if (r.has_data) {
-      const RunParams& p = r.p;
+      const CaseParams& p = r.p;
       j.key("params").begin_object();
       j.field("solver", p.solver).field("version", p.version).field("type", p.type);
       j.field("law", p.law).field("C", p.C).field("A", p.A).field("capillary", p.capillary);
@@ -468,7 +468,7 @@ int analyze(const Options& o) {
   for (const Run& r : runs)
     for (const Point& pt : r.points) {
       if (!finite_positive(pt.v_lat)) continue;
-      RunParams q = r.p;
+      CaseParams q = r.p;
       q.lambda = 1.0;
       char b[32];
       std::snprintf(b, sizeof b, "%.4g", pt.h);
@@ -509,7 +509,7 @@ int analyze(const Options& o) {
   std::set<std::string> seen;
   for (const Run& r : runs) {
     if (!r.has_data || !seen.insert(r.p.physics_key()).second) continue;
-    const RunParams& p = r.p;
+    const CaseParams& p = r.p;
     auto curve = [&](const std::function<double(double)>& f) {
       std::vector<double> v;
       for (double h : hg) v.push_back(f(h));

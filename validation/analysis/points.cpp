@@ -31,7 +31,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-std::string RunParams::physics_key() const {
+std::string CaseParams::physics_key() const {
   std::string k = type;
   if (type == "capsule") {
     k += " " + law;
@@ -41,8 +41,8 @@ std::string RunParams::physics_key() const {
   return k + " capillary=" + fmt(capillary) + " lambda=" + fmt(lambda);
 }
 
-RunParams run_params(const DiagnosticsSeries& d) {
-  RunParams p;
+CaseParams case_params(const DiagnosticsSeries& d) {
+  CaseParams p;
   p.solver = text(d, "solver");
   p.version = text(d, "version");
   p.type = text(d, "particle.type");

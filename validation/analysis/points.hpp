@@ -11,7 +11,7 @@
 namespace caps::analysis {
 
 // The case parameters a comparison matches on, read from the root attributes.
-struct RunParams {
+struct CaseParams {
   std::string solver, version, type, law;
   double C = 1, A = 3, capillary = 0, lambda = 1, h0 = 0, reynolds = 0;
   int mesh_level = 0;
@@ -20,7 +20,7 @@ struct RunParams {
   // (type, law, C or A, capillary, λ) as one string: equal keys are matched runs.
   std::string physics_key() const;
 };
-RunParams run_params(const DiagnosticsSeries& d);
+CaseParams case_params(const DiagnosticsSeries& d);
 
 struct Point {
   double h = 0, v_lat = 0, v_slip = 0, D = 0, phi = 0;
