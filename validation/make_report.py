@@ -161,19 +161,23 @@ def build(rep):
     tr = [r for r in rep.runs if r.get("figure") == "fig03_04" and r["series"].get("t")
           and r["summary"]["samples"] > 1]
     if tr:
-        fig, ax = plt.subplots(1, 3, figsize=(14, 4))
-        for r in tr:
+        fig, ax = plt.subplots(1, 5, figsize=(20, 4))
+        for i, r in enumerate(tr):
             sr = r["series"]
+            c = f"C{i % 10}"
             lab = f"{LABEL[kind(r)]} {r['id']}"
-            ax[0].plot(sr["t"], sr["D"], label=lab)
-            ax[1].plot(sr["t"], sr["vy"], label="V_lat " + lab)
-            ax[1].plot(sr["t"], sr["v_slip"], ":", label="V_slip " + lab)
-            ax[2].plot(sr["t"], sr["yc"], label="y_c " + lab)
+            ax[0].plot(sr["t"], sr["D"], color=c, label=lab)
+            ax[1].plot(sr["t"], [math.degrees(v) for v in sr["phi"]], color=c, label=lab)
+            ax[2].plot(sr["t"], sr["vy"], color=c, label="V_lat " + lab)
+            ax[2].plot(sr["t"], sr["v_slip"], ":", color=c, label="V_slip " + lab)
+            ax[3].plot(sr["t"], sr["xc"], color=c, label=lab)
+            ax[4].plot(sr["t"], sr["yc"], color=c, label=lab)
         ax[0].set(xlabel="t'", ylabel="D", title="(a) deformation")
-        ax[1].set(xlabel="t'", ylabel="V/γ̇a", title="(b) lateral and slip velocity")
-        ax[2].set(xlabel="t'", ylabel="y_c/a", title="(b, inset) centre height")
-        for x in ax:
-            legend(x, fontsize=6)
+        ax[1].set(xlabel="t'", ylabel="φ (deg)", title="(a) inclination")
+        ax[2].set(xlabel="t'", ylabel="V/γ̇a", title="(b) V_lat (solid), V_slip (dotted)")
+        ax[3].set(xlabel="t'", ylabel="x_c/a", title="(b, inset) x_c")
+        ax[4].set(xlabel="t'", ylabel="y_c/a", title="(b, inset) y_c")
+        legend(ax[0], fontsize=6)
         rep.save(fig, "fig03.png", "Fig. 3: D, V_lat, V_slip and y_c against time (BEM 'free': "
                                    "unbounded shear).")
         fig, ax = plt.subplots(1, 2, figsize=(10, 4))
@@ -360,7 +364,7 @@ def build(rep):
                                color=COLOR["ft" if f["set"].startswith("ft") else "bem"])
     ax[0].set(xlabel="ε", ylabel="V_lat (h/a)^1.35", title="(a)")
     ax[1].set(xlabel="ε", ylabel="V_lat (h/a)²", title="(a, inset)")
-    ax[2].set(xlabel="ε", ylabel="V_lat", title="(b, c) dashed: (4.18) fitted ε_cr; dotted/dash-dot: 0.125/0.175",
+    ax[2].set(xlabel="ε", ylabel="V_lat", title="(b, c) (4.18): fitted ε_cr (dashed), 0.125 / 0.175",
               xlim=(0, 0.8))
     legend(ax[0], fontsize=6)
     rep.save(fig, "fig09.png", "Fig. 9: V_lat(h/a)^1.35 and V_lat(h/a)² against ε; (4.18) with the "
