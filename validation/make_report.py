@@ -186,7 +186,7 @@ def build(rep):
             if r["params"]["h0"] and r["params"].get("type") == "capsule" and "free" not in r["id"]:
                 ax[0].plot(sr["yc"], sr["vy"], label=f"{LABEL[kind(r)]} h0 = {r['params']['h0']:g}")
                 ax[1].plot(sr["yc"], sr["D"], label=f"{LABEL[kind(r)]} h0 = {r['params']['h0']:g}")
-        for r, p in rep.points(lambda r: r.get("figure") == "fig03_04" and kind(r) == "bem",
+        for r, p in rep.points(lambda r: rep.nh1(r) and r["params"]["capillary"] == 0.6 and kind(r) == "bem",
                                lambda p: p["source"] == "quasi-steady"):
             ax[0].plot(p["h"], p["v_lat"], "ks", ms=5)
             ax[1].plot(p["h"], p["D"], "ks", ms=5)

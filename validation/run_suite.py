@@ -288,7 +288,7 @@ def main():
     status = 0
     p = subprocess.run([analyze, os.path.join(out_dir, "manifest.tsv"), "--out",
                         os.path.join(out_dir, "analysis.json"), "--t-min", str(res.t_min),
-                        "--window", str(res.window)])
+                        "--window", str(res.window), "--exclude-from-fits", "convergence"])
     if p.returncode != 0:
         log("caps_analyze failed")
         return 1

@@ -19,7 +19,7 @@ class Resolution:
     ft_t: float              # front-tracking release runs
     ft_starts: tuple         # release heights h0 of the front-tracking sweeps
     transient_t: float       # the Figs. 2-4 release from h0 = 1.2
-    eps: tuple               # capsule ε sweep (Figs. 5-9)
+    eps: tuple               # capsule ε sweep (Figs. 5-9; must hold 0.6 for Fig. 4)
     ca: tuple                # drop Ca sweep (Figs. 6-8)
     heights: str             # quasi-steady heights, TOML array
     lambdas: tuple           # λ ≠ 1 values (Figs. 10-11)
@@ -95,8 +95,7 @@ def runs(suite):
         out.append(Run(f"fig03_bem_{'wall' if wall == 'true' else 'free'}", "fig03_04", case,
                        "bemcapsule", {"particle.mesh_level": r.bem_level, "flow.wall": wall,
                                       "run.t_end": _num(r.transient_t), "run.snapshot_interval": 0}))
-    out.append(Run("fig04_bem_qs", "fig03_04", case, "bemcapsule",
-                   {**bem, "bem.mode": "quasi-steady", "bem.tolerance": 0.005}))
+    # (Fig. 4's held BEM points at ε = 0.6 come from the ε sweep below.)
 
     # Figs. 5, 7, 8, 9: NH capsule ε sweep at λ = 1.
     case = f"{CASES}/fig05_07_08_09_nh_capsule_eps_sweep.toml"

@@ -1,4 +1,5 @@
 // caps_analyze MANIFEST.tsv [--out FILE.json] [--t-min T] [--window W] [--heights h1,h2,...]
+//              [--exclude-from-fits FIGURE]...
 // Reads the runs a suite produced (validation/run_suite.py writes the manifest) and writes one
 // JSON file with everything the validation report shows: each run's summary, decimated series
 // and quasi-steady points with the §4 theory at each point, front-tracking vs boundary-element
@@ -42,6 +43,7 @@ struct Options {
   fs::path manifest, out = "analysis.json";
   CrossingOptions crossing;
   std::vector<double> heights{1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0, 3.5};
+  std::set<std::string> exclude;  // manifest figures kept out of the differences and the fits
 };
 
 struct Run {
@@ -55,6 +57,7 @@ struct Run {
   std::string resolution;
   std::string kind() const { return p.front_tracking() ? "ft" : "bem"; }
   std::string group() const { return kind() + " | " + p.physics_key() + " | " + resolution; }
+  bool pooled = true;  // takes part in the differences and the fits
 };
 
 double parse_number(const std::string& s, const std::string& what) {
@@ -94,6 +97,8 @@ Options parse_args(int argc, char** argv) {
         if (!(h > 0)) throw BadInput("--heights: each height must be > 0");
         o.heights.push_back(h);
       }
+    } else if (a == "--exclude-from-fits") {
+      o.exclude.insert(next());
     } else if (!a.empty() && a[0] == '-') {
       throw BadInput("unknown option " + a);
     } else if (!have_manifest) {
@@ -275,6 +280,7 @@ int analyze(const Options& o) {
     r.p = case_params(r.d);
     r.resolution = resolution_of(r.p);
     r.has_data = true;
+    r.pooled = !o.exclude.count(r.row.count("figure") ? r.row["figure"] : "");
   }
   // 2. Transient runs: window means at the default heights and at every quasi-steady height of
   //    a run with the same physics, so that the two methods meet at the same h.
@@ -303,6 +309,11 @@ int analyze(const Options& o) {
   j.key("options").begin_object();
   j.field("manifest", o.manifest.string()).field("t_min", o.crossing.t_min);
   j.field("window", o.crossing.window).field("heights", o.heights);
+  {
+    std::string ex;
+    for (const auto& f : o.exclude) ex += (ex.empty() ? "" : " ") + f;
+    j.field("excluded_figures", ex);
+  }
   j.field("stresslet_coefficient", theory::kStressletCoefficient);
   j.end_object();
 
@@ -337,9 +348,11 @@ int analyze(const Options& o) {
   // 4. Front tracking vs boundary elements at matched physics and h.
   j.key("differences").begin_array();
   for (const Run& b : runs) {
-    if (!b.has_data || b.p.front_tracking()) continue;
+    if (!b.has_data || !b.pooled || b.p.front_tracking()) continue;
     for (const Run& f : runs) {
-      if (!f.has_data || !f.p.front_tracking() || f.p.physics_key() != b.p.physics_key()) continue;
+      if (!f.has_data || !f.pooled || !f.p.front_tracking() ||
+          f.p.physics_key() != b.p.physics_key())
+        continue;
       for (const Point& pb : b.points)
         for (const Point& pf : f.points) {
           if (std::abs(pf.h - pb.h) > 1e-9) continue;
@@ -368,7 +381,8 @@ int analyze(const Options& o) {
   // 5. Fits.
   std::map<std::string, std::vector<std::pair<const Run*, const Point*>>> groups;
   for (const Run& r : runs)
-    for (const Point& pt : r.points) groups[r.group()].emplace_back(&r, &pt);
+    if (r.pooled)
+      for (const Point& pt : r.points) groups[r.group()].emplace_back(&r, &pt);
 
   j.key("fits").begin_object();
   // V_lat ∝ (a/h)^n and D ∝ (a/h)^m per group (one solver, physics and resolution).
@@ -404,7 +418,8 @@ int analyze(const Options& o) {
   std::map<std::string, std::vector<const Point*>> corr;
   std::map<std::string, std::vector<double>> corr_eps;
   for (const Run& r : runs)
-    if (r.has_data && r.p.type == "capsule" && r.p.law == "neo-hookean" && r.p.lambda == 1.0)
+    if (r.has_data && r.pooled && r.p.type == "capsule" && r.p.law == "neo-hookean" &&
+        r.p.lambda == 1.0)
       for (const Point& pt : r.points)
         if (std::isfinite(pt.v_lat)) {
           const std::string key = r.kind() + " | " + r.resolution;
@@ -467,7 +482,7 @@ int analyze(const Options& o) {
   std::map<std::string, std::pair<const Run*, double>> beta_info;
   for (const Run& r : runs)
     for (const Point& pt : r.points) {
-      if (!finite_positive(pt.v_lat)) continue;
+      if (!r.pooled || !finite_positive(pt.v_lat)) continue;
       CaseParams q = r.p;
       q.lambda = 1.0;
       char b[32];
@@ -583,7 +598,7 @@ int main(int argc, char** argv) {
     return analyze(parse_args(argc, argv));
   } catch (const BadInput& e) {
     std::fprintf(stderr, "caps_analyze: %s (usage: caps_analyze MANIFEST.tsv [--out FILE.json] "
-                         "[--t-min T] [--window W] [--heights h1,h2,...])\n", e.what());
+                         "[--t-min T] [--window W] [--heights h1,h2,...] [--exclude-from-fits FIGURE]...)\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "caps_analyze: %s\n", e.what());
