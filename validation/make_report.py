@@ -147,7 +147,7 @@ def build(rep):
     rows = []
     for r in a["runs"]:
         p = r.get("params", {})
-        rows.append([r["id"], r.get("figure", ""), r.get("solver", ""), r.get("status", ""),
+        rows.append([r["id"], r.get("figure", ""), r.get("solver") or p.get("solver", ""), r.get("status", ""),
                      p.get("resolution", ""), p.get("version", ""), float(r.get("wall_s") or 0),
                      len(r.get("points", [])), r.get("message", "") or r.get("error", "")])
     rep.add("table", ["run", "figure", "solver", "status", "resolution", "version", "wall s",
@@ -240,8 +240,8 @@ def build(rep):
     fig, ax = plt.subplots(1, 4, figsize=(16, 4))
     for typ, mk in (("capsule", "o"), ("drop", "s")):
         for k in ("bem", "ft"):
-            lst = sorted((r["params"]["capillary"], p) for r, p in rep.points(
-                lambda r: rep.nh1(r, typ) and kind(r) == k, at15))
+            lst = sorted(((r["params"]["capillary"], p) for r, p in rep.points(
+                lambda r: rep.nh1(r, typ) and kind(r) == k, at15)), key=lambda t: t[0])
             if not lst:
                 continue
             e = [t[0] for t in lst]
@@ -330,7 +330,7 @@ def build(rep):
         rows.append([LABEL[kind(r)], pr["type"], pr["law"] if pr["type"] == "capsule" else "",
                      pr["capillary"], pr["lambda"], p["h"], p["S22_mem"], p["S22_vrat"],
                      p["v_lat"], p["v_stresslet"], p["v_lat_over_stresslet"]])
-    rows.sort(key=lambda x: tuple(str(c) for c in x[:5]) + (x[5],))
+    rows.sort(key=lambda x: tuple(str(c) for c in x[:5]) + (x[5] or 0,))
     rep.add("table", ["solver", "type", "law", "ε or Ca", "λ", "h/a", "S₂₂ mem", "S₂₂ vrat",
                       "V_lat", "V_lat (4.17)", "V_lat / (4.17)"], rows)
 
@@ -394,9 +394,10 @@ def build(rep):
     fig, ax = plt.subplots(1, 4, figsize=(16, 4))
     for typ, e, axi in (("capsule", 0.3, 0), ("drop", 0.2, 1)):
         for k in ("bem", "ft"):
-            lst = sorted((r["params"]["lambda"], p) for r, p in rep.points(
+            lst = sorted(((r["params"]["lambda"], p) for r, p in rep.points(
                 lambda r: r["params"]["type"] == typ and r["params"]["capillary"] == e
-                and kind(r) == k and (typ == "drop" or r["params"]["law"] == "neo-hookean"), at15))
+                and kind(r) == k and (typ == "drop" or r["params"]["law"] == "neo-hookean"), at15)),
+                key=lambda t: t[0])
             if lst:
                 lam = [t[0] for t in lst]
                 ax[axi].plot(lam, [t[1]["v_lat"] for t in lst], "o-", color=COLOR[k], label=f"{LABEL[k]} V_lat")
@@ -421,7 +422,7 @@ def build(rep):
                      ft["beta"]["value"], ft["beta"]["ci95"], ft["v_lat_lambda1"]["value"], ft["sigma"]])
         if f["type"] == "capsule" and abs(f["h"] - 1.5) < 0.02:
             beta_pts.append((f["capillary"], ft["beta"]["value"], ft["beta"]["ci95"], f["solver"]))
-    for e, b, ci, k in sorted(beta_pts):
+    for e, b, ci, k in sorted(beta_pts, key=lambda t: (t[0], t[3])):
         ax[1].errorbar([e], [b], yerr=[ci if ci is not None else 0], fmt="o", color=COLOR[k])
     ax[0].set(xlabel="λ", ylabel="V_lat", title="Fig. 11(a): lines (4.19) fitted")
     ax[1].set(xlabel="ε", ylabel="β", title="Fig. 11(b): β(ε) at h/a = 1.5, 95% intervals")

@@ -243,14 +243,21 @@ def main():
     elapsed = time.monotonic() - t0
 
     # Manifest for caps_analyze (relative dirs) and the suite record.
-    cols = ["id", "figure", "solver", "dir", "status", "exit_code", "wall_s", "threads",
+    cols = ["id", "figure", "solver", "dir", "file", "status", "exit_code", "wall_s", "threads",
             "skipped", "message", "overrides"]
     with open(os.path.join(out_dir, "manifest.tsv"), "w") as f:
         f.write("\t".join(cols) + "\n")
+        for c in suites.COMMITTED:
+            path = os.path.join(ROOT, c.file)
+            row = [c.id, c.figure, "", os.path.dirname(os.path.relpath(path, out_dir)),
+                   os.path.relpath(path, out_dir), "ok", "", f"{c.wall_s:.2f}", "", 1,
+                   "committed result: " + c.note, ""]
+            f.write("\t".join(str(x) for x in row) + "\n")
         for r in runs:
             rec = records.get(r.id, {})
             row = {"id": r.id, "figure": r.figure, "solver": r.solver,
-                   "dir": os.path.join("runs", r.id), "status": rec.get("status", "missing"),
+                   "dir": os.path.join("runs", r.id), "file": "",
+                   "status": rec.get("status", "missing"),
                    "exit_code": rec.get("exit_code", ""), "wall_s": f"{rec.get('wall_s', 0.0):.2f}",
                    "threads": rec.get("threads", threads), "skipped": int(bool(rec.get("skipped"))),
                    "message": rec.get("message", ""), "overrides": " ".join(r.overrides())}

@@ -48,7 +48,7 @@ struct Options {
 
 struct Run {
   std::map<std::string, std::string> row;  // manifest columns
-  fs::path dir;
+  fs::path dir, file;
   bool has_data = false;
   std::string error;
   DiagnosticsSeries d;
@@ -120,8 +120,8 @@ std::vector<std::string> split_tabs(const std::string& line) {
   return out;
 }
 
-// Tab-separated, a header line naming the columns; id and dir are required, relative dirs are
-// taken from the manifest's folder.
+// Tab-separated, a header line naming the columns; id and dir are required, file is optional
+// (default DIR/diagnostics.h5); relative paths are taken from the manifest's folder.
 std::vector<Run> read_manifest(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw BadInput(file.string() + ": cannot open");
@@ -147,6 +147,10 @@ std::vector<Run> read_manifest(const fs::path& file) {
     for (std::size_t k = 0; k < cols.size(); ++k) r.row[head[k]] = cols[k];
     r.dir = r.row["dir"];
     if (r.dir.is_relative()) r.dir = file.parent_path() / r.dir;
+    // Optional column "file": a diagnostics file other than DIR/diagnostics.h5.
+    r.file = r.row.count("file") && !r.row["file"].empty() ? fs::path(r.row["file"])
+                                                           : r.dir / "diagnostics.h5";
+    if (r.file.is_relative()) r.file = file.parent_path() / r.file;
     runs.push_back(std::move(r));
   }
   if (head.empty()) throw BadInput(file.string() + ": empty manifest");
@@ -261,9 +265,9 @@ int analyze(const Options& o) {
   std::vector<Run> runs = read_manifest(o.manifest);
   // 1. Read every run that has a diagnostics file.
   for (Run& r : runs) {
-    const fs::path file = r.dir / "diagnostics.h5";
+    const fs::path& file = r.file;
     if (!fs::exists(file)) {
-      r.error = "no diagnostics.h5";
+      r.error = "no " + file.filename().string();
       const auto st = r.row.count("status") ? r.row["status"] : "";
       if (st == "ok") throw std::runtime_error(file.string() + ": missing for a run marked ok");
       continue;
