@@ -138,9 +138,11 @@ def build(rep):
                  f"({', '.join(f'{v} {k}' for k, v in sorted(s['counts'].items()))}), "
                  f"{s['jobs']} at a time with {s['threads_per_run']} OpenMP thread(s) each on a "
                  f"{s['host_cores']}-core machine. Wall time of the whole suite: "
-                 f"{fmt(full / 60 if full else None, 3)} min (estimated beforehand: "
-                 f"{fmt(s['estimated_s'] / 60, 3)} min); sum of the runs' wall times "
-                 f"{fmt(s['sum_run_wall_s'] / 60, 3)} min. Finished {s['finished']}. "
+                 + (f"{fmt(full / 60, 3)} min in one invocation" if full else
+                    "not measured in one invocation (runs were skipped or resumed)")
+                 + f" (estimated beforehand: {fmt(s['estimated_s'] / 60, 3)} min); the runs' "
+                 f"own wall times sum to {fmt(s['sum_run_wall_s'] / 60, 3)} min. "
+                 f"Finished {s['finished']}. "
                  f"Analysis by caps_analyze {a['version']}: quasi-steady points of released runs "
                  f"are means over ±{a['options']['window'] / 2:g} t' around the crossing of each "
                  f"height after t' = {a['options']['t_min']:g}.")

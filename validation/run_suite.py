@@ -154,6 +154,11 @@ def execute(run, binary, out_dir, threads, log):
     rec["exit_code"] = rc
     rec["message"] = last_line(os.path.join(d, "stderr.txt")) if rc != 0 else ""
     rec["status"] = classify(run, rc, rec["message"])
+    if rec["status"] != "running":  # the checkpoint only serves a resume; keep results small
+        try:
+            os.remove(os.path.join(d, "checkpoint.h5"))
+        except FileNotFoundError:
+            pass
     write_json(rec_path, rec)
     log(f"{rec['status']:<8} {run.id} ({rec['wall_s']:.1f} s){': ' + rec['message'] if rc else ''}")
     return rec
