@@ -282,14 +282,16 @@ def main():
         "host_cores": os.cpu_count(),
     }
     # The wall time of the invocation that executed every run (nothing current) is the suite's
-    # cost; keep it when a later invocation only skips.
+    # cost; a later invocation that executes nothing keeps it.
     if a.only:
         suite_rec["full_wall_s"] = None  # a part of the suite says nothing about the whole
         suite_rec["only"] = " ".join(a.only)
-    elif len(ran) == len(runs) or "full_wall_s" not in previous:
-        suite_rec["full_wall_s"] = elapsed if len(ran) == len(runs) else None
+    elif len(ran) == len(runs):
+        suite_rec["full_wall_s"] = elapsed
+    elif not ran and previous.get("suite") == a.suite and not previous.get("only"):
+        suite_rec["full_wall_s"] = previous.get("full_wall_s")  # nothing changed since
     else:
-        suite_rec["full_wall_s"] = previous["full_wall_s"]
+        suite_rec["full_wall_s"] = None  # part rerun: the suite was not timed as a whole
     write_json(os.path.join(out_dir, "suite.json"), suite_rec)
     log(f"runs done in {elapsed:.1f} s: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
     if _stop.is_set():

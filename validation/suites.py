@@ -35,7 +35,7 @@ RESOLUTION = {
     "smoke": Resolution(
         bem_level=2, ft_level=2, ft_cells="[32, 20, 16]", ft_domain="[8.0, 5.0, 4.0]",
         bem_t=3.0, ft_t=6.0, ft_starts=(1.25,), transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
-        heights="[1.5, 2.0, 3.0]", lambdas=(3.0,), beta_eps=(), law_eps=(0.3,),
+        heights="[1.5, 2.0, 3.0]", lambdas=(2.0, 4.0), beta_eps=(), law_eps=(0.3,),
         conv_bem_levels=(1, 2), conv_ft_cells=("[16, 16, 8]", "[24, 24, 12]"),
         t_min=2.0, window=1.0),
     "standard": Resolution(

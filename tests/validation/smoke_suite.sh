@@ -13,9 +13,9 @@ for f in manifest.tsv suite.json analysis.json report/index.html report/report.m
   [ -s "$out/$f" ] || { echo "FAIL: $out/$f missing"; exit 1; }
 done
 second=$("$py" "$root/validation/run_suite.py" smoke --build "$build" --out "$out" --report "$out/report")
-runs=$(grep -c . "$out/manifest.tsv")
+runs=$(grep -c $'\truns/' "$out/manifest.tsv")  # the suite's own runs (not committed results)
 current=$(grep -c "current " <<<"$second" || true)
-[ "$current" -eq $((runs - 1)) ] || { echo "FAIL: second invocation: $current of $((runs - 1)) runs current"; exit 1; }
+[ "$current" -eq "$runs" ] || { echo "FAIL: second invocation: $current of $runs runs current"; exit 1; }
 "$py" - "$out/analysis.json" <<'PY'
 import json, math, sys
 a = json.load(open(sys.argv[1]))
@@ -47,6 +47,14 @@ if not a["differences"]:
     fail.append("no FT-vs-BEM differences")
 if not a["fits"]["power_laws"] or not a["fits"]["critical_capillary"]:
     fail.append("missing fits")
+# (4.19): a more viscous capsule migrates more slowly, so β > 0 for the BEM capsule at ε = 0.1.
+betas = [f for f in a["fits"]["viscosity_ratio"]
+         if f["solver"] == "bem" and f["type"] == "capsule" and f["capillary"] == 0.1]
+if not betas:
+    fail.append("no beta fit for the BEM capsule at eps = 0.1")
+for f in betas:
+    if not f["fit"]["beta"]["value"] > 0:
+        fail.append(f"beta <= 0: {f['set']}")
 print("\n".join("FAIL: " + f for f in fail) or "smoke suite: analysis checks passed")
 sys.exit(1 if fail else 0)
 PY

@@ -89,7 +89,7 @@ TEST(QuasiSteadyPoints, TableRowsWithTheirHeightsViscousStresslet) {
     w.write_quasi_steady(rows);
   }
   const DiagnosticsSeries d = read_diagnostics(dir / "diagnostics.h5");
-  const RunParams p = run_params(d);
+  const CaseParams p = case_params(d);
   EXPECT_EQ(p.lambda, 3.0);
   EXPECT_EQ(p.physics_key(), "capsule neo-hookean capillary=0.1 lambda=3");
   const auto pts = quasi_steady_points(d, dir);
