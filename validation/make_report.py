@@ -28,6 +28,12 @@ def legend(ax, **kw):
         ax.legend(**kw)
 
 
+def short_res(run):
+    p = run["params"]
+    nodes = 10 * 4 ** p["mesh_level"] + 2
+    return f"{p['cells']}, {nodes} nodes" if kind(run) == "ft" else f"{nodes} nodes"
+
+
 def kind(run):
     return "ft" if run["params"]["solver"] == "ftcapsule" else "bem"
 
@@ -186,8 +192,9 @@ def build(rep):
         for r in tr:
             sr = r["series"]
             if r["params"]["h0"] and r["params"].get("type") == "capsule" and "free" not in r["id"]:
-                ax[0].plot(sr["yc"], sr["vy"], label=f"{LABEL[kind(r)]} h0 = {r['params']['h0']:g}")
-                ax[1].plot(sr["yc"], sr["D"], label=f"{LABEL[kind(r)]} h0 = {r['params']['h0']:g}")
+                lab = f"{LABEL[kind(r)]} h0 = {r['params']['h0']:g} ({short_res(r)})"
+                ax[0].plot(sr["yc"], sr["vy"], label=lab)
+                ax[1].plot(sr["yc"], sr["D"], label=lab)
         for r, p in rep.points(lambda r: rep.nh1(r) and r["params"]["capillary"] == 0.6 and kind(r) == "bem",
                                lambda p: p["source"] == "quasi-steady"):
             ax[0].plot(p["h"], p["v_lat"], "ks", ms=5)
