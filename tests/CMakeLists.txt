@@ -1,6 +1,6 @@
 # One GoogleTest file per module: tests/common/test_<module>.cpp, tests/bem/..., tests/fronttrack/...
 include(GoogleTest)
-foreach(part common bem fronttrack)
+foreach(part common bem fronttrack validation)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/test_*.cpp)
   if(NOT _tests)
     continue()
@@ -18,6 +18,9 @@ foreach(part common bem fronttrack)
       target_link_libraries(${target} PRIVATE caps_bem)
     endif()
   endif()
+  if(part STREQUAL "validation" AND TARGET caps_analysis)
+    target_link_libraries(${target} PRIVATE caps_analysis)
+  endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
@@ -27,3 +30,17 @@ foreach(solver bemcapsule ftcapsule)
     add_test(NAME Cli.${solver} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:${solver}>)
   endif()
 endforeach()
+
+if(TARGET caps_analyze)
+  add_test(NAME Cli.caps_analyze
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/analyze_bad_input.sh $<TARGET_FILE:caps_analyze>)
+endif()
+
+# End-to-end validation: the smoke suite of validation/run_suite.py, its analysis and report.
+# The report needs Debian's python3 with numpy, matplotlib and h5py (scripts/setup.sh).
+find_program(CAPS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(CAPS_PYTHON3 AND TARGET caps_analyze AND TARGET bemcapsule AND TARGET ftcapsule)
+  add_test(NAME Validation.smoke
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/smoke_suite.sh ${CAPS_PYTHON3} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Validation.smoke PROPERTIES TIMEOUT 600 PROCESSORS 2)
+endif()
