@@ -27,27 +27,29 @@ for level in $levels; do
   done
 done
 /usr/bin/python3 - "$out" "$levels" "$lambdas" "$Ca" <<'PY'
-import sys, h5py
+import sys, math, h5py
 out, levels, lams = sys.argv[1], sys.argv[2].split(), sys.argv[3].split()
 Ca = float(sys.argv[4])
 def taylor(l): return Ca * (19 * l + 16) / (16 * (1 + l))
 def cl_factor(l): return 3 * (54 * l * l + 97 * l + 54) / (280 * (1 + l) ** 2)
 def chan_leal(l, h, D=None): return (taylor(l) if D is None else D) * cl_factor(l) / h ** 2
-print("level lambda   h   D       V_lat    V/V_CL  V/V_CL(own D)  V/V(1)  CL ratio  "
-      "(V/V(1))/CL ratio")
+print("level lambda   h    t*   D       V_lat    V/V_CL  V/V_CL(own D)  V/V(1)  CL ratio  "
+      "(V/V(1))/CL ratio  V/V_(4.17)")
 for level in levels:
     rows = {}
     for lam in lams:
         q = h5py.File(f"{out}/l{level}_lam{lam}/diagnostics.h5", "r")["quasi_steady"]
         for i, h in enumerate((3.0, 4.0)):
-            rows[lam, h] = (q["D"][i], q["v_lat"][i])
+            d = h5py.File(f"{out}/l{level}_lam{lam}/h_{h:g}/diagnostics.h5", "r")["diagnostics"]
+            S22 = d["S_mem"][-1][1][1] + d["S_vrat"][-1][1][1]  # total stresslet (4.12)
+            rows[lam, h] = (q["D"][i], q["v_lat"][i], -9 / (64 * math.pi) * S22 / h ** 2, d["t"][-1])
     for h in (3.0, 4.0):
         v1 = rows["1", h][1]
         for lam in lams:
-            D, v = rows[lam, h]
+            D, v, v_sl, t = rows[lam, h]
             l = float(lam)
             ratio_cl = chan_leal(l, h) / chan_leal(1.0, h)
-            print(f"  {level}   {l:4.1f}  {h:3.0f}  {D:.4f}  {v:.5f}  {v / chan_leal(l, h):.3f}   "
+            print(f"  {level}   {l:4.1f}  {h:3.0f}  {t:4.1f}  {D:.4f}  {v:.5f}  {v / chan_leal(l, h):.3f}   "
                   f"{v / chan_leal(l, h, D):.3f}          {v / v1:.3f}   {ratio_cl:.3f}     "
-                  f"{v / v1 / ratio_cl:.3f}")
+                  f"{v / v1 / ratio_cl:.3f}              {v / v_sl:.3f}")
 PY
