@@ -342,3 +342,91 @@ TEST(ViscosityRatio, CapsuleWallLiftFallsWithLambda) {
   EXPECT_GT(V[0], V[1]);
   EXPECT_GT(V[1], V[2]);
 }
+
+// Solver runs of a few tens of seconds (level 3); the BemPhysics prefix keeps them out of the
+// sanitizer pass (scripts/test.sh --sanitize), like test_bem_physics.cpp.
+
+TEST(BemPhysicsViscosityRatio, DropDeformationExtrapolatesToTaylor) {
+  // Unbounded shear, Ca = 0.1, levels 2 and 3 (162, 642 nodes): D averaged over [t₁ − 0.25, t₁],
+  // t₁ = max(1, 5τ), τ the relaxation time (DropDeformationFollowsTaylor), against Cox (1969),
+  // which tends to Taylor's D_T(λ) as Ca → 0. D creeps upward at λ ≤ 1 after the relaxation
+  // (the drop's mesh error), hence the short window. The mesh error of D falls at order p:
+  // measured D/D_Cox − 1 on levels 2 / 3 / 4 (162 / 642 / 2562 nodes) +14.20 / +3.93 / +1.01%
+  // (λ = 0.1), +6.79 / +1.37 / −0.12% (λ = 1), +2.93 / +0.83 / +0.04% (λ = 5): difference
+  // ratios 3.51, 3.64 and 2.63 (p = 1.81, 1.86, 1.40; at λ = 5 D overshoots before it settles);
+  // p = 1.8 is taken. The Richardson value D₃ + (D₃ − D₂)/(2^p − 1) then removes the mesh
+  // error: from levels 2/3 it is −0.20%, −0.81%, −0.01% from Cox, from levels 3/4 −0.17%,
+  // −0.71%, −0.29%; the ≤ 0.8% left is of the size of the O(Ca²) = 1% terms that Cox's D omits.
+  // Checks: the level-3 D
+  // within its error estimate (D₂ − D₃)/(2^p − 1) plus 1% (Cox's), and the extrapolated D and its
+  // λ dependence D(λ)/D(1) within 1.5% of Cox (about twice the 0.8%). Run time ≈ 15 s.
+  const double Ca = 0.1, p = 1.8, f = 1.0 / (std::pow(2.0, p) - 1.0);
+  std::vector<double> extrap;
+  for (double lambda : {0.1, 1.0, 5.0}) {
+    const double tau = (3 + 2 * lambda) * (16 + 19 * lambda) / (40 * (1 + lambda)) * Ca;
+    const double t1 = std::max(1.0, 5 * tau);
+    double D[2];
+    for (int level : {2, 3}) {
+      const Case c = parse_case(kBaseCase, "test_viscosity_ratio",
+                                {"particle.type=\"drop\"", "particle.capillary=" + num(Ca),
+                                 "particle.mesh_level=" + std::to_string(level),
+                                 "particle.viscosity_ratio=" + num(lambda)});
+      D[level - 2] = mean_D(simulate(c, t1, false), t1 - 0.25, t1);
+    }
+    const double Dx = D[1] + f * (D[1] - D[0]);
+    const double Dcox = 5 * (19 * lambda + 16) /
+                        (4 * (1 + lambda) * std::sqrt(400 / (Ca * Ca) + 361 * lambda * lambda));
+    std::printf("lambda = %.1f, t in [%.2f, %.2f]: D = %.5f (162 nodes), %.5f (642), extrapolated %.5f;"
+                " Cox %.5f: %+.2f%%, %+.2f%%, %+.2f%%; D_T %.5f\n", lambda, t1 - 0.25, t1, D[0], D[1],
+                Dx, Dcox, 100 * (D[0] / Dcox - 1), 100 * (D[1] / Dcox - 1), 100 * (Dx / Dcox - 1),
+                theory::taylor_deformation(Ca, lambda));
+    EXPECT_NEAR(D[1] / Dcox, 1.0, f * std::abs(D[1] - D[0]) / Dcox + 0.01) << "lambda = " << lambda;
+    EXPECT_NEAR(Dx / Dcox, 1.0, 0.015) << "lambda = " << lambda;
+    extrap.push_back(Dx / Dcox);
+  }
+  EXPECT_NEAR(extrap[0] / extrap[1], 1.0, 0.015);
+  EXPECT_NEAR(extrap[2] / extrap[1], 1.0, 0.015);
+}
+
+TEST(BemPhysicsViscosityRatio, DropWallMigrationAgainstChanLeal) {
+  // Drop (Ca = 0.1) held at h/a = 4 above the wall, level 3, λ = 0.2, 1, 5, run for
+  // t* = max(1, 5τ) (validation/bem/drop_wall_viscosity.sh; at λ = 0.2 the drop mesh degrades
+  // after t ≈ 1.4). Two checks on V_lat(t*):
+  //  • the stresslet drift (4.17) with the total S₂₂ = S₂₂^mem + S₂₂^vrat (4.12) carries the λ
+  //    dependence: V_lat/V_(4.17) is the same at every λ;
+  //  • Chan & Leal (4.6) with the simulated D in place of D_T (as the paper's Fig. 7c).
+  // Measured, levels 2 / 3: V_lat/V_(4.17) = 0.888 / 0.946 (λ = 0.2), 0.941 / 0.938 (1),
+  // 1.250 / 0.977 (5); V_lat/V_(4.6, own D) = 1.026 / 1.006, 1.008 / 0.952, 1.193 / 0.877.
+  // At λ = 5 a sphere (t = 0) already drifts at V_lat = 1.02e-3 / 1.31e-4 on levels 2 / 3 (a
+  // mesh error ∝ σ of the double layer, falling 7.8× per level); taking the same factor for the
+  // level-2 to level-3 change (0.29 in the first ratio, 0.32 in the second), the level-3 error
+  // is ≈ 0.04 at λ = 5 and, from the level-2/3 change, ≤ 0.06 at λ ≤ 1. Tolerances: 0.08 for
+  // the first check (twice that estimate); 0.15 for the second: 0.05 of mesh error plus Cox's
+  // finite-Ca correction at λCa = 0.5 (its D is 9.7% below D_T at λ = 5, Ca = 0.1), which
+  // (4.6), an O(Ca) theory, does not have.
+  const double Ca = 0.1, h = 4.0;
+  std::vector<double> v_sl, v_cl;
+  for (double lambda : {0.2, 1.0, 5.0}) {
+    const Case c = parse_case(kBaseCase, "test_viscosity_ratio",
+                              {"particle.type=\"drop\"", "particle.capillary=" + num(Ca),
+                               "particle.mesh_level=3", "flow.wall=true", "particle.h0=" + num(h),
+                               "particle.viscosity_ratio=" + num(lambda)});
+    const double tau = (3 + 2 * lambda) * (16 + 19 * lambda) / (40 * (1 + lambda)) * Ca;
+    const auto r = simulate(c, std::max(1.0, 5 * tau), true);
+    const DiagnosticsSample& s = r.back();
+    const double V = s.vy;
+    const double V_stresslet = theory::stresslet_lateral_velocity(s.S_mem(1, 1) + s.S_vrat(1, 1), s.yc);
+    const double V_cl = theory::chan_leal_lateral_velocity_from_D(s.D, lambda, s.yc);
+    std::printf("lambda = %.1f, t = %.2f: V_lat = %.6f, D = %.4f, V/V_(4.17) = %.3f, V/V_(4.6, own D) = "
+                "%.3f, V/V_(4.6, D_T) = %.3f\n", lambda, s.t, V, s.D, V / V_stresslet, V / V_cl,
+                V / theory::chan_leal_lateral_velocity(Ca, lambda, s.yc));
+    EXPECT_GT(V, 0.0);
+    v_sl.push_back(V / V_stresslet);
+    v_cl.push_back(V / V_cl);
+  }
+  for (int i : {0, 2}) {
+    EXPECT_NEAR(v_sl[i] / v_sl[1], 1.0, 0.08) << "lambda index " << i;
+    EXPECT_NEAR(v_cl[i], 1.0, 0.15) << "lambda index " << i;
+  }
+  EXPECT_NEAR(v_cl[1], 1.0, 0.15);
+}
