@@ -357,9 +357,9 @@ TEST(BemPhysicsViscosityRatio, DropDeformationExtrapolatesToTaylor) {
   // p = 1.8 is taken. The Richardson value D₃ + (D₃ − D₂)/(2^p − 1) then removes the mesh
   // error: from levels 2/3 it is −0.20%, −0.81%, −0.01% from Cox, from levels 3/4 −0.17%,
   // −0.71%, −0.29%; the ≤ 0.8% left is of the size of the O(Ca²) = 1% terms that Cox's D omits.
-  // Checks: the level-3 D
-  // within its error estimate (D₂ − D₃)/(2^p − 1) plus 1% (Cox's), and the extrapolated D and its
-  // λ dependence D(λ)/D(1) within 1.5% of Cox (about twice the 0.8%). Run time ≈ 15 s.
+  // Checks: the level-3 D within its error estimate (D₂ − D₃)/(2^p − 1) plus 1% (Cox's), and
+  // the extrapolated D and its λ dependence D(λ)/D(1) within 1.5% of Cox (about twice the 0.8%).
+  // Run time ≈ 15 s on one core.
   const double Ca = 0.1, p = 1.8, f = 1.0 / (std::pow(2.0, p) - 1.0);
   std::vector<double> extrap;
   for (double lambda : {0.1, 1.0, 5.0}) {
