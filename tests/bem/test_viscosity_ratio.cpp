@@ -391,21 +391,23 @@ TEST(BemPhysicsViscosityRatio, DropDeformationExtrapolatesToTaylor) {
 TEST(BemPhysicsViscosityRatio, DropWallMigrationAgainstChanLeal) {
   // Drop (Ca = 0.1) held at h/a = 4 above the wall, level 3, λ = 0.2, 1, 5, run for
   // t* = max(1, 5τ) (validation/bem/drop_wall_viscosity.sh; at λ = 0.2 the drop mesh degrades
-  // after t ≈ 1.4). Two checks on V_lat(t*):
-  //  • the stresslet drift (4.17) with the total S₂₂ = S₂₂^mem + S₂₂^vrat (4.12) carries the λ
-  //    dependence: V_lat/V_(4.17) is the same at every λ;
-  //  • Chan & Leal (4.6) with the simulated D in place of D_T (as the paper's Fig. 7c).
-  // Measured, levels 2 / 3: V_lat/V_(4.17) = 0.888 / 0.946 (λ = 0.2), 0.941 / 0.938 (1),
-  // 1.250 / 0.977 (5); V_lat/V_(4.6, own D) = 1.026 / 1.006, 1.008 / 0.952, 1.193 / 0.877.
-  // At λ = 5 a sphere (t = 0) already drifts at V_lat = 1.02e-3 / 1.31e-4 on levels 2 / 3 (a
-  // mesh error ∝ σ of the double layer, falling 7.8× per level); taking the same factor for the
-  // level-2 to level-3 change (0.29 in the first ratio, 0.32 in the second), the level-3 error
-  // is ≈ 0.04 at λ = 5 and, from the level-2/3 change, ≤ 0.06 at λ ≤ 1. Tolerances: 0.08 for
-  // the first check (twice that estimate); 0.15 for the second: 0.05 of mesh error plus Cox's
-  // finite-Ca correction at λCa = 0.5 (its D is 9.7% below D_T at λ = 5, Ca = 0.1), which
-  // (4.6), an O(Ca) theory, does not have.
+  // after t ≈ 1.4). Measured on levels 2 / 3 / 4 (162 / 642 / 2562 nodes):
+  //   V_lat/V_(4.17), total S₂₂ = S₂₂^mem + S₂₂^vrat:  0.888 / 0.946 / 0.957 (λ = 0.2),
+  //     0.941 / 0.938 / 0.937 (1), 1.250 / 0.977 / 0.928 (5);
+  //   V_lat/V_(4.6) with the simulated D (the paper's Fig. 7c): 1.026 / 1.006 / 0.983,
+  //     1.008 / 0.952 / 0.935, 1.193 / 0.877 / 0.814;
+  //   V_lat(5)/V_lat(1): 1.103 / 0.893 / 0.851, against 1.082 from (4.6).
+  // Checks:
+  //  • the stresslet drift (4.17) carries the λ dependence: V_lat/V_(4.17) relative to λ = 1
+  //    within 0.08 (level 3 to 4 changes it by ≤ 0.052, and level 4 is within 0.021 of 1);
+  //  • (4.6) with the simulated D at λ ≤ 1 within 0.10, the O(Ca) relative size of the terms
+  //    that this O(Ca) theory omits (level 3 to 4 changes it by ≤ 0.023);
+  //  • V_lat(5) < V_lat(1): at λCa = 0.5, outside the small-Ca range of (4.6), the migration
+  //    falls with λ (as for the paper's drop in Fig. 10b), where (4.6) rises by 8%; the margin,
+  //    0.85–0.89, exceeds the level-3 mesh error (0.04).
+  // Run time ≈ 40 s on one core.
   const double Ca = 0.1, h = 4.0;
-  std::vector<double> v_sl, v_cl;
+  std::vector<double> V, v_sl, v_cl;
   for (double lambda : {0.2, 1.0, 5.0}) {
     const Case c = parse_case(kBaseCase, "test_viscosity_ratio",
                               {"particle.type=\"drop\"", "particle.capillary=" + num(Ca),
@@ -414,19 +416,17 @@ TEST(BemPhysicsViscosityRatio, DropWallMigrationAgainstChanLeal) {
     const double tau = (3 + 2 * lambda) * (16 + 19 * lambda) / (40 * (1 + lambda)) * Ca;
     const auto r = simulate(c, std::max(1.0, 5 * tau), true);
     const DiagnosticsSample& s = r.back();
-    const double V = s.vy;
     const double V_stresslet = theory::stresslet_lateral_velocity(s.S_mem(1, 1) + s.S_vrat(1, 1), s.yc);
     const double V_cl = theory::chan_leal_lateral_velocity_from_D(s.D, lambda, s.yc);
+    V.push_back(s.vy);
     std::printf("lambda = %.1f, t = %.2f: V_lat = %.6f, D = %.4f, V/V_(4.17) = %.3f, V/V_(4.6, own D) = "
-                "%.3f, V/V_(4.6, D_T) = %.3f\n", lambda, s.t, V, s.D, V / V_stresslet, V / V_cl,
-                V / theory::chan_leal_lateral_velocity(Ca, lambda, s.yc));
-    EXPECT_GT(V, 0.0);
-    v_sl.push_back(V / V_stresslet);
-    v_cl.push_back(V / V_cl);
+                "%.3f, V/V_(4.6, D_T) = %.3f\n", lambda, s.t, s.vy, s.D, s.vy / V_stresslet, s.vy / V_cl,
+                s.vy / theory::chan_leal_lateral_velocity(Ca, lambda, s.yc));
+    EXPECT_GT(s.vy, 0.0);
+    v_sl.push_back(s.vy / V_stresslet);
+    v_cl.push_back(s.vy / V_cl);
   }
-  for (int i : {0, 2}) {
-    EXPECT_NEAR(v_sl[i] / v_sl[1], 1.0, 0.08) << "lambda index " << i;
-    EXPECT_NEAR(v_cl[i], 1.0, 0.15) << "lambda index " << i;
-  }
-  EXPECT_NEAR(v_cl[1], 1.0, 0.15);
+  for (int i : {0, 2}) EXPECT_NEAR(v_sl[i] / v_sl[1], 1.0, 0.08) << "lambda index " << i;
+  for (int i : {0, 1}) EXPECT_NEAR(v_cl[i], 1.0, 0.10) << "lambda index " << i;
+  EXPECT_LT(V[2], V[1]);
 }
