@@ -131,3 +131,25 @@ TEST_P(FrontBemDropLambda, DeformationConvergesToBoundaryElements) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lambda, FrontBemDropLambda, ::testing::Values(0.2, 1.0, 5.0));
+
+TEST(FrontViscosityRatio, CapsuleMigrationFallsWithLambda) {
+  // Capsule (ε = 0.3, 162 nodes) released at h0 = 1.5a: the distance migrated by t' = 3 falls
+  // with λ, as V_lat does in the paper's Fig. 10(a) and in the boundary-element solver (642
+  // nodes, same start: 0.110, 0.071, 0.019 for λ = 0.2, 1, 5). Measured here on the coarse grid
+  // (Δ = a/4): 0.149, 0.130, 0.082; the mesh-pattern oscillation of V_lat moves y_c by < 0.003,
+  // well inside both gaps.
+  Case c = parse_case(kCapsule, "test");
+  c.run.t_end = 3.0;
+  double dy[3];
+  const double lambdas[3] = {0.2, 1.0, 5.0};
+  for (int m = 0; m < 3; ++m) {
+    c.particle.viscosity_ratio = lambdas[m];
+    ft::FrontSolver s(c);
+    while (s.t < c.run.t_end - 1e-12) s.step(std::min(s.automatic_dt(), c.run.t_end - s.t));
+    dy[m] = centroid(s.X, s.mesh().tri).y() - c.particle.h0;
+    std::printf("lambda = %g: y_c - h0 = %.4f at t' = 3\n", lambdas[m], dy[m]);
+  }
+  EXPECT_GT(dy[0], dy[1] + 0.01);
+  EXPECT_GT(dy[1], dy[2] + 0.01);
+  EXPECT_GT(dy[2], 0.0);
+}
