@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up, build (Release) and run the whole test suite with ctest. Used by CI and README.
 # With --sanitize it builds a second tree with AddressSanitizer + UBSan and runs the unit tests
-# there too (the BemPhysics solver runs are skipped: they are 3-5x slower under the sanitizers).
+# there too (the BemPhysics and FrontBemDropLambda solver runs and the Validation.smoke suite
+# are skipped: they are 3-5x slower under the sanitizers and already ran in the Release tree).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -15,5 +16,5 @@ if [ "${1:-}" = "--sanitize" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCAPS_SANITIZE=ON >/dev/null
   cmake --build build-asan -j"$jobs"
   OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'BemPhysics'
+    ctest --test-dir build-asan --output-on-failure -j"$jobs" -E 'BemPhysics|FrontBemDropLambda|Validation'
 fi
