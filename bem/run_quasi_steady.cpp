@@ -70,6 +70,7 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
     if (!c.is_drop()) tt.sample(t, e.x, Vec3(s.xc, s.yc, s.zc));
     row.h = s.yc, row.v_lat = s.vy, row.v_slip = s.v_slip, row.D = s.D, row.phi = s.phi;
     row.S_mem = s.S_mem;
+    row.S_vrat = s.S_vrat;
     hist.push_back({t, s.D, s.phi, s.vy, s.v_slip});
     while (hist.size() > 2 && hist[1].t <= t - kWindow + 1e-9) hist.pop_front();
     if (steady(hist, c.bem.tolerance)) {

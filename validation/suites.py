@@ -23,6 +23,7 @@ class Resolution:
     ca: tuple                # drop Ca sweep (Figs. 6-8)
     heights: str             # quasi-steady heights, TOML array
     lambdas: tuple           # λ ≠ 1 values (Figs. 10-11)
+    ft_lambda_runs: tuple    # (λ, h0) of the front-tracking λ ≠ 1 releases (None: all pairs)
     beta_eps: tuple          # ε of the β(ε) points at h = 1.5 (Fig. 11(b))
     law_eps: tuple           # ε of the membrane-law comparison (Fig. 12)
     conv_bem_levels: tuple   # mesh convergence
@@ -35,13 +36,15 @@ RESOLUTION = {
     "smoke": Resolution(
         bem_level=2, ft_level=2, ft_cells="[32, 20, 16]", ft_domain="[8.0, 5.0, 4.0]",
         bem_t=3.0, ft_t=6.0, ft_starts=(1.25,), transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
-        heights="[1.5, 2.0, 3.0]", lambdas=(2.0, 4.0), beta_eps=(), law_eps=(0.3,),
+        heights="[1.5, 2.0, 3.0]", lambdas=(2.0, 4.0), ft_lambda_runs=((4.0, 1.25),),
+        beta_eps=(), law_eps=(0.3,),
         conv_bem_levels=(1, 2), conv_ft_cells=("[16, 16, 8]", "[24, 24, 12]"),
         t_min=2.0, window=1.0),
     "standard": Resolution(
         bem_level=3, ft_level=3, ft_cells="[64, 64, 32]", ft_domain="[10.0, 10.0, 5.0]",
         bem_t=10.0, ft_t=25.0, ft_starts=(1.25, 2.25), transient_t=30.0, eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
         ca=(0.05, 0.1, 0.2, 0.3), heights="[1.5, 2.0, 2.5, 3.0]", lambdas=(2.0, 3.0, 5.0),
+        ft_lambda_runs=((5.0, 1.25),),  # a λ ≠ 1 step costs ≈ 10 λ = 1 steps
         beta_eps=(0.05, 0.3, 0.6), law_eps=(0.1, 0.3, 0.6),
         conv_bem_levels=(2, 3), conv_ft_cells=("[32, 32, 16]", "[48, 48, 24]", "[64, 64, 32]"),
         t_min=4.0, window=2.5),
@@ -50,6 +53,7 @@ RESOLUTION = {
         bem_t=20.0, ft_t=50.0, ft_starts=(1.25, 2.25), transient_t=50.0,
         eps=(0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8), ca=(0.05, 0.1, 0.2, 0.3, 0.4),
         heights="[1.5, 1.75, 2.0, 2.5, 3.0, 3.5]", lambdas=(0.5, 2.0, 3.0, 5.0, 10.0),
+        ft_lambda_runs=None,
         beta_eps=(0.05, 0.2, 0.3, 0.45, 0.6), law_eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
         conv_bem_levels=(3, 4, 5), conv_ft_cells=("[48, 48, 24]", "[64, 64, 32]", "[96, 96, 48]"),
         t_min=5.0, window=2.5),
@@ -145,6 +149,8 @@ def runs(suite):
         out.append(Run(f"fig10_bem_eps0.1_lam{L}", "fig10_11", case, "bemcapsule",
                        {**bem, "particle.capillary": 0.1, "particle.viscosity_ratio": lam}))
         for h0 in r.ft_starts:
+            if r.ft_lambda_runs is not None and (lam, h0) not in r.ft_lambda_runs:
+                continue
             out.append(Run(f"fig10_ft_eps0.1_lam{L}_h{_num(h0)}", "fig10_11", case, "ftcapsule",
                            {**ft, "particle.capillary": 0.1, "particle.viscosity_ratio": lam,
                             "particle.h0": h0}))
@@ -198,6 +204,7 @@ def runs(suite):
 BEM_COST = {0: 0.005, 1: 0.02, 2: 0.13, 3: 1.6, 4: 44.0, 5: 1200.0}
 BEM_VISCOUS_FACTOR = 3.7   # λ ≠ 1: GMRES on the second-kind equation
 FT_COST_48 = 1.1
+FT_VISCOUS_FACTOR = 10.0   # λ ≠ 1: ≈ 20 conjugate-gradient iterations, three FFT solves each
 
 
 def _parse_array(text):
@@ -214,8 +221,7 @@ def estimate_seconds(run, case_values):
     if run.solver == "bemcapsule":
         n = len(_parse_array(v.get("bem.heights", "[1.5]"))) if v.get("bem.mode") == "quasi-steady" else 1
         return n * t_end * BEM_COST[level] * (BEM_VISCOUS_FACTOR if lam != 1 else 1)
-    if lam != 1:
-        return 1.0  # rejected at start while ftcapsule takes λ = 1 only
     cells = _parse_array(v.get("fronttrack.cells", "[96, 96, 48]"))
     ncell = cells[0] * cells[1] * cells[2]
-    return t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** (4 / 3)
+    return (t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** (4 / 3)
+            * (FT_VISCOUS_FACTOR if lam != 1 else 1))

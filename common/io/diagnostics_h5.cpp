@@ -178,14 +178,16 @@ void write_qs_group(hid_t file, const std::vector<QuasiSteadyRow>& rows,
   column("phi", &QuasiSteadyRow::phi);
   column("tank_treading_period", &QuasiSteadyRow::tank_treading_period);
   std::vector<unsigned char> conv;
-  std::vector<double> s;
+  std::vector<double> s, sv;
   for (const auto& r : rows) {
     conv.push_back(r.converged ? 1 : 0);
-    const auto a = row_major(r.S_mem);
+    const auto a = row_major(r.S_mem), b = row_major(r.S_vrat);
     s.insert(s.end(), a.begin(), a.end());
+    sv.insert(sv.end(), b.begin(), b.end());
   }
   h5::write_dataset(g, "converged", H5T_NATIVE_UCHAR, {n}, conv.data(), path);
   h5::write_dataset(g, "S_mem", H5T_NATIVE_DOUBLE, {n, 3, 3}, s.data(), path);
+  h5::write_dataset(g, "S_vrat", H5T_NATIVE_DOUBLE, {n, 3, 3}, sv.data(), path);
   h5::check(H5Fflush(file, H5F_SCOPE_GLOBAL), path, "cannot flush");
 }
 

@@ -4,7 +4,7 @@
 //   /diagnostics/{S_mem, S_vrat}                                                    [samples,3,3]
 //   /diagnostics/<extra>  solver-specific scalars                                   [samples]
 //   /quasi_steady/{h, v_lat, v_slip, D, phi, tank_treading_period, converged}       [rows]
-//   /quasi_steady/S_mem                                                             [rows,3,3]
+//   /quasi_steady/{S_mem, S_vrat}                                                   [rows,3,3]
 // Root string attributes: every case parameter ("particle.capillary", ...), version, solver.
 // Every HDF5 failure is a std::runtime_error with a one-line message.
 #include <hdf5.h>
@@ -30,7 +30,7 @@ struct QuasiSteadyRow {
   double h = 0, v_lat = 0, v_slip = 0, D = 0, phi = 0;
   double tank_treading_period = 0;  // NaN when not measured
   bool converged = false;
-  Mat3 S_mem = Mat3::Zero();
+  Mat3 S_mem = Mat3::Zero(), S_vrat = Mat3::Zero();
 };
 
 class DiagnosticsWriter {

@@ -186,10 +186,13 @@ DiagnosticsSeries read_diagnostics(const fs::path& file) {
     t.converged = rd.numbers(q, "converged");
     t.S_mem = rd.tensors(q, "S_mem");
     const std::size_t n = t.h.size();
+    t.S_vrat = H5Lexists(q, "S_vrat", H5P_DEFAULT) > 0 ? rd.tensors(q, "S_vrat")
+                                                      : std::vector<Mat3>(n, Mat3::Zero());
     for (const auto* c : {&t.v_lat, &t.v_slip, &t.D, &t.phi, &t.tank_treading_period,
                           &t.converged})
       if (c->size() != n) rd.fail("/quasi_steady columns differ in length");
-    if (t.S_mem.size() != n) rd.fail("/quasi_steady columns differ in length");
+    if (t.S_mem.size() != n || t.S_vrat.size() != n)
+      rd.fail("/quasi_steady columns differ in length");
     out.quasi_steady = std::move(t);
   }
   return out;

@@ -17,6 +17,7 @@ struct QuasiSteadyTable {
   std::vector<double> h, v_lat, v_slip, D, phi, tank_treading_period;
   std::vector<double> converged;  // 1 or 0
   std::vector<Mat3> S_mem;
+  std::vector<Mat3> S_vrat;  // zeros when the file predates the column (λ = 1 then)
   std::size_t size() const { return h.size(); }
 };
 

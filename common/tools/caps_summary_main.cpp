@@ -42,7 +42,7 @@ double safe(const std::function<double()>& f) {
 }
 
 void print_quasi_steady(const QuasiSteadyTable& q, bool drop, double eps, double lambda) {
-  std::printf("\nquasi-steady table (%zu rows); V_stresslet from S22 = S_mem22, %s\n", q.size(),
+  std::printf("\nquasi-steady table (%zu rows); V_stresslet (4.17) from S22 = S_mem22 + S_vrat22, %s\n", q.size(),
               drop ? "V_chan_leal (4.6) from the row's D"
                    : "V_corr (4.18) with intercept 0, eps_cr = 0.15");
   std::printf("%8s %11s %11s %9s %8s %9s %5s %12s %12s%s\n", "h", "V_lat", "V_slip", "D",
@@ -51,7 +51,8 @@ void print_quasi_steady(const QuasiSteadyTable& q, bool drop, double eps, double
   for (std::size_t i = 0; i < q.size(); ++i) {
     const double h = q.h[i];
     const double vs =  // + 0.0 prints -0 as 0
-        safe([&] { return theory::stresslet_lateral_velocity(q.S_mem[i](1, 1), h) + 0.0; });
+        safe([&] { return theory::stresslet_lateral_velocity(q.S_mem[i](1, 1) + q.S_vrat[i](1, 1), h) + 0.0;
+        });
     const double vc = safe([&] {
       return drop ? theory::chan_leal_lateral_velocity_from_D(q.D[i], lambda, h)
                   : theory::capsule_lateral_velocity(eps, h, kEpsCritical, 0.0);

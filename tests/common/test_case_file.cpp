@@ -100,7 +100,7 @@ threads = 4
 
 TEST(CaseFile, AttributesListEveryKey) {
   const auto attrs = case_attributes(Case{});
-  EXPECT_EQ(attrs.size(), 27u);
+  EXPECT_EQ(attrs.size(), 28u);
   auto find = [&](const std::string& k) {
     for (const auto& [key, v] : attrs)
       if (key == k) return v;
@@ -111,6 +111,7 @@ TEST(CaseFile, AttributesListEveryKey) {
   EXPECT_EQ(find("flow.wall"), "true");
   EXPECT_EQ(find("fronttrack.cells"), "[96, 96, 48]");
   EXPECT_EQ(find("run.threads"), "0");
+  EXPECT_EQ(find("fronttrack.viscous_tolerance"), "1e-09");
 }
 
 TEST(CaseFile, UnknownKeyAndTable) {

@@ -144,6 +144,7 @@ TEST(Output, QuasiSteadyTable) {
   rows[1].h = 3.0;
   rows[1].tank_treading_period = 12.5;
   rows[1].S_mem(0, 1) = 4.0;
+  rows[1].S_vrat(1, 1) = -2.5;
   {
     DiagnosticsWriter w(dir, Case{}, "bem");
     w.write_quasi_steady({rows[0]});
@@ -159,6 +160,8 @@ TEST(Output, QuasiSteadyTable) {
   EXPECT_EQ(read<unsigned char>(f, "/quasi_steady/converged", H5T_NATIVE_UCHAR),
             (std::vector<unsigned char>{1, 0}));
   EXPECT_EQ(read(f, "/quasi_steady/S_mem")[9 + 1], 4.0);
+  EXPECT_EQ(dims_of(f, "/quasi_steady/S_vrat"), (std::vector<hsize_t>{2, 3, 3}));
+  EXPECT_EQ(read(f, "/quasi_steady/S_vrat")[9 + 4], -2.5);
   H5Fclose(f);
 }
 
