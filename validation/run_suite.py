@@ -9,7 +9,7 @@ solver's output and run.json (hash, status, exit code, wall time). A run whose r
 the same hash (case file, overrides, solver binary) and a final status is skipped; an
 interrupted one is resumed (ftcapsule --resume from its checkpoint) or rerun (bemcapsule).
 Then OUT/manifest.tsv, OUT/suite.json, OUT/analysis.json (caps_analyze) and the report.
-Exit status: 0 when every run ended ok or unsupported (ftcapsule rejecting λ ≠ 1), 1 when a
+Exit status: 0 when every run ended ok, 1 when a
 run failed or the analysis or report failed, 2 on bad arguments, 130 when interrupted.
 """
 import argparse
@@ -29,7 +29,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "validation"))
 import suites  # noqa: E402
 
-FINAL = {"ok", "unsupported", "failed", "bad-input", "error"}
+FINAL = {"ok", "failed", "bad-input", "error"}
 _binary_hashes = {}
 _stop = threading.Event()
 _children = set()
@@ -101,9 +101,6 @@ def classify(run, rc, message):
     if rc in (130, -signal.SIGINT, -signal.SIGTERM):
         return "running"  # interrupted: resumed next time
     if rc == 2:
-        lam = float(run.sets.get("particle.viscosity_ratio", 1))
-        if run.solver == "ftcapsule" and lam != 1 and "viscosity_ratio" in message:
-            return "unsupported"
         return "bad-input"
     if rc == 3:
         return "failed"
@@ -315,7 +312,7 @@ def main():
             log("report failed")
             return 1
         log(f"report: {os.path.join(report_dir, 'index.html')} ({time.monotonic() - t1:.1f} s)")
-    bad = {k: v for k, v in counts.items() if k not in ("ok", "unsupported")}
+    bad = {k: v for k, v in counts.items() if k != "ok"}
     if bad:
         log("some runs did not succeed: " + ", ".join(f"{v} {k}" for k, v in sorted(bad.items())))
         status = 1

@@ -22,11 +22,7 @@ a = json.load(open(sys.argv[1]))
 fail = []
 runs = {r["id"]: r for r in a["runs"]}
 for r in a["runs"]:
-    if r["solver"] == "ftcapsule" and r.get("params", {}).get("lambda", 1) != 1 or (
-            r["solver"] == "ftcapsule" and "lam" in r["id"]):
-        if r["status"] not in ("ok", "unsupported"):
-            fail.append(f"{r['id']}: status {r['status']}")
-    elif r["status"] != "ok":
+    if r["status"] != "ok":
         fail.append(f"{r['id']}: status {r['status']}")
 if abs(a["options"]["stresslet_coefficient"] - 9 / (64 * math.pi)) > 1e-9:  # written with 10 digits
     fail.append("stresslet coefficient")
