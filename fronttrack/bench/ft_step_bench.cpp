@@ -2,6 +2,8 @@
 // neo-Hookean membrane at h0 = 1.2, ε = 0.6), split into its parts, against the bare FFT
 // skeleton measured in the same run: 2-D real forward and inverse FFTs of every y plane plus
 // one tridiagonal sweep per Fourier mode. The target is step / skeleton ≤ 12.
+// BM_FrontTrackingStep/λ: the same step with viscosity ratio λ (λ = 1 takes the direct
+// constant-μ path, λ ≠ 1 the indicator function and the conjugate-gradient viscous solve).
 #include <benchmark/benchmark.h>
 #include <fftw3.h>
 #include <omp.h>
@@ -66,7 +68,9 @@ void BM_FftSkeleton(benchmark::State& st) {
 }
 
 void BM_FrontTrackingStep(benchmark::State& st) {
-  ft::FrontSolver s(parse_case(kCase, "bench"));
+  Case c = parse_case(kCase, "bench");
+  c.particle.viscosity_ratio = static_cast<double>(st.range(0)) / 10.0;
+  ft::FrontSolver s(c);
   const double dt = s.automatic_dt();
   s.step(dt);  // warm-up: factorisations, first-touch
   s.flow().timers = ft::StepTimers{};
@@ -78,11 +82,15 @@ void BM_FrontTrackingStep(benchmark::State& st) {
   st.counters["poisson_ms"] = 1e3 * tm.poisson / n;
   st.counters["membrane_ms"] = 1e3 * tm.membrane / n;
   st.counters["spread_interp_ms"] = 1e3 * tm.spread_interp / n;
+  st.counters["indicator_ms"] = 1e3 * tm.indicator / n;
+  st.counters["cg_iterations"] = s.flow().last_viscous_iterations;
   st.counters["threads"] = omp_get_max_threads();
 }
 
 }  // namespace
 
 BENCHMARK(BM_FftSkeleton)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FrontTrackingStep)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(5.0);
+// Argument: 10 λ (λ = 1, 0.2, 5).
+BENCHMARK(BM_FrontTrackingStep)->Arg(10)->Arg(2)->Arg(50)->UseRealTime()
+    ->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK_MAIN();
