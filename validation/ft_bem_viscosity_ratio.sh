@@ -3,10 +3,12 @@
 # NH capsule (ε = 0.3) released at h0/a = 2.0 and followed to t' = 10 by both solvers at
 # λ = 0.2, 1, 5. FT: 64 × 64 × 32 grid on 10a × 10a × 5a (Δ = 0.156a), 2562 nodes, Re = 0.05;
 # BEM: 642 nodes, one wall, Stokes. Prints V_lat, D at t' = 2, 5, 10 and the FT/BEM ratios.
-# Usage: validation/ft_bem_viscosity_ratio.sh OUTDIR   (about 15 min on 2 cores)
+# Usage: validation/ft_bem_viscosity_ratio.sh OUTDIR [CELLS]   (CELLS default "64, 64, 32";
+# about 15 min on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/ft_bem_viscosity_ratio}
+cells=${2:-64, 64, 32}
 mkdir -p "$out"
 common=(--set particle.capillary=0.3 --set particle.h0=2.0 --set run.t_end=10
         --set run.output_interval=0.25 --set run.snapshot_interval=0 --quiet)
@@ -18,7 +20,7 @@ done &
 for lam in 0.2 1 5; do
   ./build/fronttrack/ftcapsule run validation/cases/fig02_04_nh_eps0.6_h1.2.toml --out "$out/ft_lam$lam" \
     "${common[@]}" --set particle.mesh_level=4 --set particle.viscosity_ratio=$lam \
-    --set "fronttrack.cells=[64, 64, 32]" --threads 1
+    --set "fronttrack.cells=[$cells]" --threads 1
 done
 wait
 /usr/bin/python3 - "$out" <<'PY'
