@@ -14,6 +14,7 @@
 #include "membrane/drop_tension.hpp"
 #include "mesh/icosphere.hpp"
 #include "operators.hpp"
+#include "resume_check.hpp"
 #include "run.hpp"
 #include "spread_interp.hpp"
 
@@ -61,21 +62,9 @@ TEST(FrontSolver, ShortTransientAgreesWithBoundaryElements) {
 }
 
 TEST(FrontSolver, ResumeReproducesUninterruptedRun) {
-  const auto dir = std::filesystem::temp_directory_path() / "caps_ft_resume";
-  std::filesystem::remove_all(dir);
   Case c = parse_case(kCase, "test");
   c.run.t_end = 0.3;
-  ASSERT_EQ(ft::run(c, {dir / "full", true, false, 1e9}), 0);
-  Case half = c;
-  half.run.t_end = 0.1;  // a sampling time, so both runs take the same steps
-  ASSERT_EQ(ft::run(half, {dir / "split", true, false, 1e9}), 0);
-  ASSERT_EQ(ft::run(c, {dir / "split", true, true, 1e9}), 0);
-  const auto a = read_diagnostics(dir / "full" / "diagnostics.h5");
-  const auto b = read_diagnostics(dir / "split" / "diagnostics.h5");
-  ASSERT_EQ(a.samples(), b.samples());
-  for (const char* k : {"t", "yc", "D", "phi", "vy", "v_slip"})
-    for (std::size_t i = 0; i < a.samples(); ++i) EXPECT_EQ(a.at(k)[i], b.at(k)[i]) << k << " row " << i;
-  std::filesystem::remove_all(dir);
+  expect_resume_reproduces_run(c, 0.1, "caps_ft_resume", {"t", "yc", "D", "phi", "vy", "v_slip"});
 }
 
 TEST(FrontSolver, DropAtRestHasSmallSpuriousCurrents) {

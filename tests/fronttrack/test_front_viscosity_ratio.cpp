@@ -12,6 +12,7 @@
 #include "front_solver.hpp"
 #include "io/case_file.hpp"
 #include "io/diagnostics_read.hpp"
+#include "resume_check.hpp"
 #include "run.hpp"
 
 using namespace caps;
@@ -55,20 +56,9 @@ TEST(FrontViscosityRatio, OneAndTwoThreadsGiveTheSameRun) {
 }
 
 TEST(FrontViscosityRatio, ResumeReproducesUninterruptedRun) {
-  const auto dir = std::filesystem::temp_directory_path() / "caps_ft_resume_lambda";
-  std::filesystem::remove_all(dir);
-  Case c = parse_case(kCapsule, "test");
-  ASSERT_EQ(ft::run(c, {dir / "full", true, false, 1e9}), 0);
-  Case half = c;
-  half.run.t_end = 0.1;
-  ASSERT_EQ(ft::run(half, {dir / "split", true, false, 1e9}), 0);
-  ASSERT_EQ(ft::run(c, {dir / "split", true, true, 1e9}), 0);
-  const auto a = read_diagnostics(dir / "full" / "diagnostics.h5");
-  const auto b = read_diagnostics(dir / "split" / "diagnostics.h5");
-  ASSERT_EQ(a.samples(), b.samples());
-  for (const char* k : {"t", "yc", "D", "vy", "v_slip", "viscous_iterations"})
-    for (std::size_t i = 0; i < a.samples(); ++i) EXPECT_EQ(a.at(k)[i], b.at(k)[i]) << k << " row " << i;
-  std::filesystem::remove_all(dir);
+  // The checkpoint must carry pⁿ⁻¹ of the pressure extrapolation too.
+  expect_resume_reproduces_run(parse_case(kCapsule, "test"), 0.1, "caps_ft_resume_lambda",
+                               {"t", "yc", "D", "vy", "v_slip", "viscous_iterations"});
 }
 
 namespace {
