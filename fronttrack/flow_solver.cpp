@@ -1,6 +1,5 @@
 #include "flow_solver.hpp"
 
-#include <optional>
 #include <stdexcept>
 
 #include "operators.hpp"
@@ -47,18 +46,11 @@ void FlowSolver::set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, d
   if (mu_ && !viscous_solve_) {
     viscous_solve_ = std::make_unique<ViscousSolve>(g_);
     stress_div_ = std::make_unique<StressDivergence>(g_);
-    wall_term_ = std::make_unique<Velocity>(g_);
-    zero_ = std::make_unique<Velocity>(g_);
   }
 }
 
 void FlowSolver::step(double dt, const Velocity& f) {
-  if (mu_) {
-    step_variable(dt, f);
-    return;
-  }
-  const double rho = props_.rho, mu = props_.mu;
-  const double a = rho / dt, b = 0.5 * mu;
+  const double a = props_.rho / dt;
   {
     Stopwatch sw(timers.advection);
     advection(u, N_, adv_work_);
@@ -67,81 +59,73 @@ void FlowSolver::step(double dt, const Velocity& f) {
     N_prev = N_;
     dt_prev = dt;
   }
-  const double r = dt / dt_prev, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
-
-  // Right-hand sides, component by component; the explicit half of the viscous term uses the
-  // same discrete operator and wall values as the implicit solve: (μ/2)∇²uⁿ = −apply(0, −μ/2).
-  struct Comp {
-    Field *q, *N, *Np, *rhs, *lap;
-    const Field* f;
-    FftSolver* solver;
-    double g_top;
-  };
-  Comp comps[3] = {{&u.u, &N_.u, &N_prev.u, &rhs_.u, &lap_.u, &f.u, &solve_u_, props_.U_top},
-                   {&u.v, &N_.v, &N_prev.v, &rhs_.v, &lap_.v, &f.v, &solve_v_, 0.0},
-                   {&u.w, &N_.w, &N_prev.w, &rhs_.w, &lap_.w, &f.w, &solve_u_, 0.0}};
-  std::optional<Stopwatch> sw;
-  sw.emplace(timers.viscous);
-  for (Comp& c : comps) {
-    Field& lap = *c.lap;
-    c.solver->apply(0.0, -b, *c.q, lap, 0.0, c.g_top);  // (μ/2) ∇²uⁿ
-    const std::size_t n = c.q->data.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t m = 0; m < n; ++m)
-      c.rhs->data[m] = a * c.q->data[m] - rho * (c1 * c.N->data[m] + c0 * c.Np->data[m]) +
-                       lap.data[m] + c.f->data[m];
+  const double r = dt / dt_prev;
+  {
+    Stopwatch sw(timers.viscous);
+    if (mu_)
+      predict_variable(a, r, f);
+    else
+      predict_uniform(a, r, f);
   }
-  add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
-  for (Comp& c : comps) c.solver->solve(a, b, *c.rhs, *c.q, 0.0, c.g_top);
-  sw.emplace(timers.poisson);
-
-  // Projection.
+  Stopwatch sw(timers.poisson);
+  // Projection; the rotational pressure update with the uniform μ or the cell's μⁿ⁺¹.
   divergence(u, div_);
   for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p_.data[m] = a * div_.data[m];
   solve_p_.solve(0.0, -1.0, rhs_p_, phi_);
   add_gradient(phi_, -1.0 / a, u);
-  for (std::size_t m = 0; m < p.data.size(); ++m) p.data[m] += phi_.data[m] - b * div_.data[m];
-  sw.reset();
-
+  const double b = 0.5 * props_.mu;
+  if (mu_) {
+    for (std::size_t m = 0; m < p.data.size(); ++m)
+      p.data[m] += phi_.data[m] - 0.5 * mu_->centre.data[m] * div_.data[m];
+  } else {
+    for (std::size_t m = 0; m < p.data.size(); ++m) p.data[m] += phi_.data[m] - b * div_.data[m];
+  }
   std::swap(N_prev, N_);
   dt_prev = dt;
   have_history = true;
 }
 
-void FlowSolver::step_variable(double dt, const Velocity& f) {
-  const double rho = props_.rho, a = rho / dt;
-  const double U = props_.U_top;
-  {
-    Stopwatch sw(timers.advection);
-    advection(u, N_, adv_work_);
-  }
-  if (!have_history) {
-    N_prev = N_;
-    dt_prev = dt;
-  }
-  const double r = dt / dt_prev, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
-  std::optional<Stopwatch> sw;
-  sw.emplace(timers.viscous);
-  // rhs = a uⁿ − ρ AB2(N) + ½ ∇·τ(μⁿ, uⁿ; U) + ½ (wall part of ∇·τ(μⁿ⁺¹, u*; U)) + f − ∇pⁿ,
-  // the wall part being ∇·τ of the zero field with the top wall moving.
-  stress_div_->apply(*mu_n_, u, lap_, U);
-  Velocity& wall = *wall_term_;
-  stress_div_->apply(*mu_, *zero_, wall, U);
-  struct Comp {
-    Field *q, *N, *Np, *rhs, *lap, *wall;
-    const Field* f;
-  };
-  Comp comps[3] = {{&u.u, &N_.u, &N_prev.u, &rhs_.u, &lap_.u, &wall.u, &f.u},
-                   {&u.v, &N_.v, &N_prev.v, &rhs_.v, &lap_.v, &wall.v, &f.v},
-                   {&u.w, &N_.w, &N_prev.w, &rhs_.w, &lap_.w, &wall.w, &f.w}};
-  for (Comp& c : comps) {
-    const std::size_t n = c.q->data.size();
+// rhs = a uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] + visc + f, component by component.
+void FlowSolver::assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f) {
+  const double rho = props_.rho, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
+  const Field* q[3] = {&u.u, &u.v, &u.w};
+  const Field* N[3] = {&N_.u, &N_.v, &N_.w};
+  const Field* Np[3] = {&N_prev.u, &N_prev.v, &N_prev.w};
+  const Field* V[3] = {&visc.u, &visc.v, &visc.w};
+  const Field* F[3] = {&f.u, &f.v, &f.w};
+  Field* R[3] = {&rhs_.u, &rhs_.v, &rhs_.w};
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t n = q[c]->data.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t m = 0; m < n; ++m)
-      c.rhs->data[m] = a * c.q->data[m] - rho * (c1 * c.N->data[m] + c0 * c.Np->data[m]) +
-                       0.5 * (c.lap->data[m] + c.wall->data[m]) + c.f->data[m];
+      R[c]->data[m] = a * q[c]->data[m] - rho * (c1 * N[c]->data[m] + c0 * Np[c]->data[m]) +
+                      V[c]->data[m] + F[c]->data[m];
   }
-  // Pressure predictor extrapolated in time, pⁿ + r(pⁿ − pⁿ⁻¹), so that the increment φ is
+}
+
+void FlowSolver::predict_uniform(double a, double r, const Velocity& f) {
+  // The explicit half of the viscous term uses the same discrete operator and wall values as
+  // the implicit solve: (μ/2)∇²uⁿ = −apply(0, −μ/2).
+  const double b = 0.5 * props_.mu, U = props_.U_top;
+  solve_u_.apply(0.0, -b, u.u, lap_.u, 0.0, U);
+  solve_v_.apply(0.0, -b, u.v, lap_.v);
+  solve_u_.apply(0.0, -b, u.w, lap_.w);
+  assemble_rhs(a, r, lap_, f);
+  add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
+  solve_u_.solve(a, b, rhs_.u, u.u, 0.0, U);
+  solve_v_.solve(a, b, rhs_.v, u.v);
+  solve_u_.solve(a, b, rhs_.w, u.w);
+}
+
+void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
+  // rhs = a uⁿ − ρ AB2(N) + ½ ∇·τ(μⁿ, uⁿ; U) + ½ (top-wall part of ∇·τ(μⁿ⁺¹, u*; U)) + f − p̃
+  const double U = props_.U_top;
+  stress_div_->apply(*mu_n_, u, lap_, U);
+  for (Field* fl : {&lap_.u, &lap_.v, &lap_.w})
+    for (double& x : fl->data) x *= 0.5;
+  assemble_rhs(a, r, lap_, f);
+  add_top_wall_term(*mu_, U, 0.5, rhs_.u);
+  // Pressure predictor extrapolated in time, p̃ = pⁿ + r(pⁿ − pⁿ⁻¹), so that the increment φ is
   // O(Δt²): the splitting error of a variable μ, Δt ∇·(μ ∇∇φ)/ρ − μ∇(Δt ∇²φ/ρ), is not a
   // gradient and acts on the interface where the Laplace pressure moves with the particle.
   if (!have_history) p_prev = p;
@@ -153,19 +137,6 @@ void FlowSolver::step_variable(double dt, const Velocity& f) {
   add_gradient(p, -1.0, rhs_);
   // u* starts from uⁿ (stored in u).
   last_viscous_iterations = viscous_solve_->solve(a, 0.5, *mu_, rhs_, u, viscous_tol_);
-  sw.emplace(timers.poisson);
-
-  divergence(u, div_);
-  for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p_.data[m] = a * div_.data[m];
-  solve_p_.solve(0.0, -1.0, rhs_p_, phi_);
-  add_gradient(phi_, -1.0 / a, u);
-  for (std::size_t m = 0; m < p.data.size(); ++m)
-    p.data[m] += phi_.data[m] - 0.5 * mu_->centre.data[m] * div_.data[m];
-  sw.reset();
-
-  std::swap(N_prev, N_);
-  dt_prev = dt;
-  have_history = true;
 }
 
 }  // namespace caps::ft

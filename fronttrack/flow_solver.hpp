@@ -64,8 +64,9 @@ class FlowSolver {
   double viscous_tol_ = 1e-9;
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;
-  std::unique_ptr<Velocity> wall_term_, zero_;
-  void step_variable(double dt, const Velocity& f);
+  void assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f);
+  void predict_uniform(double a, double r, const Velocity& f);
+  void predict_variable(double a, double r, const Velocity& f);
 };
 
 }  // namespace caps::ft

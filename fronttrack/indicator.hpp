@@ -17,9 +17,6 @@
 
 namespace caps::ft {
 
-// Area-weighted outward normals (n ΔA) of the nodes of a closed, outward-oriented mesh.
-Points area_weighted_normals(const SurfaceMesh& mesh, const Points& X);
-
 class IndicatorFunction {
  public:
   explicit IndicatorFunction(const Grid& g);

@@ -46,4 +46,8 @@ class StressDivergence {
   Field txx_, tyy_, tzz_, txy_, tyz_, txz_;
 };
 
+// out_u += s × (top-wall part of ∇·τ for u): the only entry of the operator applied to the zero
+// field with the top wall at U, 2 U μ_xy/Δy² on the plane next to the wall.
+void add_top_wall_term(const Viscosity& mu, double u_top, double s, Field& out_u);
+
 }  // namespace caps::ft

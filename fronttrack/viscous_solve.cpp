@@ -1,5 +1,6 @@
 #include "viscous_solve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,10 +53,11 @@ void ViscousSolve::apply(double a, double c, const Viscosity& mu, const Velocity
 }
 
 namespace {
-// y = x + s y (component-wise over a Velocity) and friends.
-template <class F>
-void each(Velocity& y, F&& f) {
-  for (Field* fl : {&y.u, &y.v, &y.w}) f(*fl);
+// The wall faces of v are not unknowns: kept zero in every vector.
+void zero_wall_faces(Field& v) {
+  const Grid& g = v.g;
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) v(i, 0, k) = v(i, g.ny, k) = 0.0;
 }
 }  // namespace
 
@@ -72,13 +74,11 @@ int ViscousSolve::solve(double a, double c, const Viscosity& mu, const Velocity&
 #pragma omp parallel for schedule(static)
     for (std::size_t m = 0; m < n; ++m) yf.data[m] += s * xf.data[m];
   };
-  // Wall faces of v are not unknowns: keep them zero in every vector.
-  for (int k = 0; k < g_.nz; ++k)
-    for (int i = 0; i < g_.nx; ++i) x.v(i, 0, k) = x.v(i, g_.ny, k) = 0.0;
+  zero_wall_faces(x.v);
 
   const double bnorm = std::sqrt(dot(b, b));
   if (bnorm == 0.0) {
-    each(x, [](Field& f) { std::fill(f.data.begin(), f.data.end(), 0.0); });
+    for (Field* fl : {&x.u, &x.v, &x.w}) std::fill(fl->data.begin(), fl->data.end(), 0.0);
     last_residual = 0.0;
     return 0;
   }
@@ -89,8 +89,7 @@ int ViscousSolve::solve(double a, double c, const Viscosity& mu, const Velocity&
 #pragma omp parallel for schedule(static)
     for (std::size_t m = 0; m < n; ++m) rf->data[m] = bf->data[m] - qf->data[m];
   }
-  for (int k = 0; k < g_.nz; ++k)
-    for (int i = 0; i < g_.nx; ++i) r_.v(i, 0, k) = r_.v(i, g_.ny, k) = 0.0;
+  zero_wall_faces(r_.v);
   double rnorm = std::sqrt(dot(r_, r_));
   if (rnorm <= tol * bnorm) {
     last_residual = rnorm / bnorm;

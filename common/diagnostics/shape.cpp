@@ -73,13 +73,27 @@ ShapeAxes shape_axes(const Points& x, const std::vector<Triangle>& tri) {
   return s;
 }
 
-Points node_normals(const SurfaceMesh& m, const Points& x) {
+namespace {
+// Σ over the incident triangles of 2 × area × outward normal, node by node.
+Points summed_area_vectors(const SurfaceMesh& m, const Points& x) {
   Points n(x.size(), Vec3::Zero());
   for (const auto& t : m.tri) {
     const Vec3 a = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);  // 2 × area × normal
     for (int k = 0; k < 3; ++k) n[t[k]] += a;
   }
+  return n;
+}
+}  // namespace
+
+Points node_normals(const SurfaceMesh& m, const Points& x) {
+  Points n = summed_area_vectors(m, x);
   for (auto& v : n) v.normalize();
+  return n;
+}
+
+Points node_area_vectors(const SurfaceMesh& m, const Points& x) {
+  Points n = summed_area_vectors(m, x);
+  for (auto& v : n) v /= 6.0;  // a third of each triangle's area vector
   return n;
 }
 

@@ -26,6 +26,9 @@ struct ShapeAxes {
 ShapeAxes shape_axes(const Points& x, const std::vector<Triangle>& tri);
 
 // Area-weighted nodal normals (unit, outward) and nodal areas (one third of incident triangles).
+// Area-weighted outward normals (n ΔA)_n: a third of each incident triangle's area vector, so
+// that Σ_n (n ΔA)_n = ∮ n dA = 0 exactly on a closed mesh (the indicator function's source).
+Points node_area_vectors(const SurfaceMesh& m, const Points& x);
 Points node_normals(const SurfaceMesh& m, const Points& x);
 std::vector<double> node_areas(const SurfaceMesh& m, const Points& x);
 // Mixed Voronoi areas (Meyer et al. 2003): with them −F_drop/A is the mean-curvature normal

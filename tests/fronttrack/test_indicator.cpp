@@ -66,7 +66,7 @@ Result indicator_of(const Grid& g, const Sphere& s) {
 
 TEST(Indicator, AreaWeightedNormalsSumToZeroAndGiveTheVolume) {
   const Sphere s = sphere(3, Vec3(1, 2, 3), 0.7);
-  const Points nA = area_weighted_normals(s.mesh, s.X);
+  const Points nA = node_area_vectors(s.mesh, s.X);
   Vec3 sum = Vec3::Zero();
   double v = 0;  // V = ⅓ ∮ (x − c)·n dA, node by node
   for (std::size_t n = 0; n < nA.size(); ++n) sum += nA[n], v += (s.X[n] - s.c).dot(nA[n]) / 3.0;
