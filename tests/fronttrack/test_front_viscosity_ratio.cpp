@@ -125,7 +125,9 @@ INSTANTIATE_TEST_SUITE_P(Lambda, FrontBemDropLambda, ::testing::Values(0.2, 1.0,
 TEST(FrontViscosityRatio, CapsuleMigrationFallsWithLambda) {
   // Capsule (ε = 0.3, 162 nodes) released at h0 = 1.5a: the distance migrated by t' = 3 falls
   // with λ, as V_lat does in the paper's Fig. 10(a) and in the boundary-element solver (642
-  // nodes, same start: 0.110, 0.071, 0.019 for λ = 0.2, 1, 5). Measured here on the coarse grid
+  // nodes, same start: 0.110, 0.071, 0.019 for λ = 0.2, 1, 5, from `bemcapsule run
+  // validation/cases/quickstart.toml --set particle.viscosity_ratio=λ --set run.t_end=3`,
+  // the capsule's y_c − 1.5 at t' = 3). Measured here on the coarse grid
   // (Δ = a/4): 0.149, 0.130, 0.082; the mesh-pattern oscillation of V_lat moves y_c by < 0.003,
   // well inside both gaps.
   Case c = parse_case(kCapsule, "test");
