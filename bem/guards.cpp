@@ -34,20 +34,23 @@ void check_steps(const Case& c) {
 
 StepGuard::StepGuard(const Dynamics& d) : d_(d), V0_(volume(d.mesh().x, d.mesh().tri)) {}
 
-void StepGuard::check(const Evaluation& e, const Points& x_next, double t) const {
+void StepGuard::check(const Evaluation& e, const Points& x_next, double t, double dt) const {
   const SurfaceMesh& m = d_.mesh();
   if (auto err = volume_drift_error(volume(e.x, m.tri), V0_, t); !err.empty())
     throw SolverError(err);
-  double worst = 0;
+  const double l_min = d_.particle().shortest_edge();
+  const double strain = kMaxEdgeStrain * d_.case_params().flow.shear_rate * dt;
+  double worst = 0;  // the largest change beyond the shear's share, in shortest edges
   for (const auto& ed : m.edges()) {
     const Vec3 change = (x_next[ed[0]] - e.x[ed[0]]) - (x_next[ed[1]] - e.x[ed[1]]);
-    worst = std::max(worst, change.norm());
+    const double beyond = (change.norm() - strain * (e.x[ed[0]] - e.x[ed[1]]).norm()) / l_min;
+    if (!(beyond <= worst)) worst = beyond;  // a NaN stays
   }
-  if (!(worst <= kMaxEdgeChange * d_.particle().shortest_edge())) {
+  if (!(worst <= kMaxEdgeChange)) {
     char buf[240];
     std::snprintf(buf, sizeof buf, "t = %.4g: an edge changed by %.3g shortest edges in one step "
-                  "(bound %.2g): the step went unstable; reduce bem.dt", t,
-                  worst / d_.particle().shortest_edge(), kMaxEdgeChange);
+                  "beyond the shear (bound %.2g): the step went unstable; reduce bem.dt", t,
+                  worst, kMaxEdgeChange);
     throw SolverError(buf);
   }
 }

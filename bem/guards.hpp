@@ -4,7 +4,7 @@
 //     step, and at most kMaxSteps steps (t_end = 1e300 would overflow the step counter);
 //   - every step, before the row of its start time is written (SolverError, exit 3): the
 //     volume drift (common/diagnostics/volume_guard.hpp) and the change of any edge vector
-//     in one step against the shortest edge.
+//     in one step against the shortest edge and the shear over the step.
 #include "dynamics.hpp"
 #include "io/case_file.hpp"
 
@@ -20,6 +20,10 @@ inline constexpr double kMaxSteps = 1e9;
 // shortest edges (capsules ε = 0.3 and 2, a Ca = 0.1 drop, 642 nodes). An unstable step grows
 // it geometrically (Skalak C = 10, ε = 0.1, 162 nodes: 0.05, 0.23, 1.1, 1.5e4 in four steps).
 inline constexpr double kMaxEdgeChange = 0.1;  // × the shortest edge of the initial mesh
+// An adaptive step may be long: smooth motion then turns and stretches an edge by about γ̇Δt
+// times its length (the largest edge velocity gradient is 1.0 γ̇, BemPhysicsStability), which
+// the bound allows twice over on top of kMaxEdgeChange.
+inline constexpr double kMaxEdgeStrain = 2.0;  // × γ̇Δt × the edge's length
 
 // Throws CaseError when bem.dt is too large or the run needs too many steps.
 void check_steps(const Case& c);
@@ -27,8 +31,8 @@ void check_steps(const Case& c);
 class StepGuard {
  public:
   explicit StepGuard(const Dynamics& d);
-  // e: the evaluation at time t (its row is next); x_next: the positions after the step.
-  void check(const Evaluation& e, const Points& x_next, double t) const;
+  // e: the evaluation at time t (its row is next); x_next: the positions after the step dt.
+  void check(const Evaluation& e, const Points& x_next, double t, double dt) const;
 
  private:
   const Dynamics& d_;

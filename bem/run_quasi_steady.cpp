@@ -14,6 +14,7 @@
 #include "mesh/geometry.hpp"
 #include "run.hpp"
 #include "state_check.hpp"
+#include "time_stepper.hpp"
 
 namespace caps::bem {
 
@@ -26,13 +27,19 @@ void hdf5_locked(F&& f) {
   f();
 }
 
+// One held height from the positions `start` (the sphere, or a neighbour's steady shape moved to
+// this height); on return `start` holds the last state.
 QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::path& dir, bool quiet,
-                          const RunIdentity& id) {
+                          const RunIdentity& id, Points& start) {
   Case c = base;
   c.particle.h0 = h;
   const Dynamics d(c);
-  Points x = d.mesh().x;
-  const auto [dt, per_sample, steps] = plan_steps(c, d);
+  TimeStepper stepper(d, true);
+  if (start.empty()) start = d.mesh().x;
+  else {  // translate: the centroid to the mesh's, (x0, h, z0)
+    const Vec3 shift = centroid(d.mesh().x, d.mesh().tri) - centroid(start, d.mesh().tri);
+    for (auto& p : start) p += shift;
+  }
   // Closing the file is an HDF5 call too, also when an exception unwinds this height.
   struct LockedDelete {
     void operator()(DiagnosticsWriter* w) const { hdf5_locked([w] { delete w; }); }
@@ -43,38 +50,53 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
     write_identity(*out, id);
   });
   const StepGuard guard(d);
-  TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));
+  Evaluation e;
+  d.evaluate(start, e, true);
+  TankTreadingTracker tt(TankTreadingTracker::pick_marker(e.x, centroid(e.x, d.mesh().tri)));
   SteadinessMonitor monitor(c.run.tolerance);
   QuasiSteadyRow row;
   row.tank_treading_period = NAN;
-  Evaluation e;
-  const SampleTimes sample_time(c.run.output_interval);  // k·Δt from a counter
-  for (long k = 0; k <= steps; ++k) {
-    const double t = sample_time(k / per_sample) + static_cast<double>(k % per_sample) * dt;
-    if (k == steps) d.evaluate(x, e, true);
-    else heun_step(d, x, dt, e, true);  // e: the evaluation at time t, before the step
-    check_state(c, d, e, t);
-    guard.check(e, x, t);
-    if (k % per_sample != 0) continue;
-    const DiagnosticsSample s = make_sample(t, d.mesh(), e.x, e.F, e.u, d.particle().viscosity_ratio(),
+  bool row_due = true;
+  // The row of an output time, written once the step from it has passed the guards; false
+  // once the height is steady.
+  auto write_row = [&](const Evaluation& ev, double t) {
+    row_due = false;
+    const DiagnosticsSample s = make_sample(t, d.mesh(), ev.x, ev.F, ev.u, d.particle().viscosity_ratio(),
                                             c.flow.shear_rate);
     hdf5_locked([&] { out->append(s); });
-    if (!c.is_drop()) tt.sample(t, e.x, Vec3(s.xc, s.yc, s.zc));
+    if (!c.is_drop()) tt.sample(t, ev.x, Vec3(s.xc, s.yc, s.zc));
     row.h = s.yc, row.v_lat = s.vy, row.v_slip = s.v_slip, row.D = s.D, row.phi = s.phi;
     row.S_mem = s.S_mem;
     row.S_vrat = s.S_vrat;
     row.v_lat_isolated = s.vy, row.v_slip_isolated = s.v_slip;  // the BEM's problem is isolated
-    if (monitor.add(t, s.D, s.phi, s.vy, s.v_slip)) {
-      row.converged = true;
-      break;
-    }
+    if (monitor.add(t, s.D, s.phi, s.vy, s.v_slip)) row.converged = true;
+    return !row.converged;
+  };
+  const auto on_step = [&](const Evaluation& ev, const Points& x_next, double t, double dt) {
+    check_state(c, d, ev, t);
+    guard.check(ev, x_next, t, dt);
+    return row_due ? write_row(ev, t) : true;
+  };
+  const SampleTimes sample_time(c.run.output_interval);  // k·Δt from a counter
+  const long samples = stepper.samples();
+  bool going = true;
+  for (long k = 0; k < samples && going; ++k) {
+    row_due = true;
+    going = stepper.advance(e, sample_time(k), sample_time(k + 1), on_step);
   }
+  if (going) {  // t_end reached: the final state's own checks and row
+    const double t_last = sample_time(samples);
+    check_state(c, d, e, t_last);
+    guard.check(e, e.x, t_last, 0.0);
+    write_row(e, t_last);
+  }
+  start = e.x;
   // The tank-treading period needs at least one full turn; the last one is the most steady.
   if (!tt.periods().empty()) row.tank_treading_period = tt.periods().back();
   if (!quiet)
-    std::fprintf(stderr, "h = %.3f: %s at t = %.2f, D = %.4f, V_lat = %.5f, V_slip = %.5f\n", h,
+    std::fprintf(stderr, "h = %.3f: %s at t = %.2f, D = %.4f, V_lat = %.5f, V_slip = %.5f; %s\n", h,
                  row.converged ? "steady" : "NOT steady", monitor.last_time(), row.D,
-                 row.v_lat, row.v_slip);
+                 row.v_lat, row.v_slip, stepper.summary().c_str());
   return row;
 }
 
@@ -87,16 +109,27 @@ void run_quasi_steady(const Case& c, const RunOptions& o) {
   std::vector<std::string> errors(hs.size());
   std::filesystem::create_directories(o.out_dir);
   const RunIdentity id = new_run_identity(c);  // one run: the same id in every file
-  // One height per thread (the inner loops then run serially); a single height uses all threads.
-  const int nthreads = std::min<int>(omp_get_max_threads(), static_cast<int>(hs.size()));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads) if (hs.size() > 1)
-  for (std::size_t i = 0; i < hs.size(); ++i) {
+  auto height = [&](std::size_t i, Points& start) {
     char name[32];
     std::snprintf(name, sizeof name, "h_%.4g", hs[i]);
     try {
-      rows[i] = one_height(c, hs[i], o.out_dir / name, o.quiet, id);
+      rows[i] = one_height(c, hs[i], o.out_dir / name, o.quiet, id, start);
     } catch (const std::exception& ex) {
       errors[i] = ex.what();
+      start.clear();  // the next height starts from the sphere
+    }
+  };
+  if (c.bem.continuation && hs.size() > 1) {
+    // One after another, each from the last one's final shape; the inner loops use every thread.
+    Points start;
+    for (std::size_t i = 0; i < hs.size(); ++i) height(i, start);
+  } else {
+    // One height per thread (the inner loops then run serially); a single height uses all threads.
+    const int nthreads = std::min<int>(omp_get_max_threads(), static_cast<int>(hs.size()));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nthreads) if (hs.size() > 1)
+    for (std::size_t i = 0; i < hs.size(); ++i) {
+      Points start;
+      height(i, start);
     }
   }
   DiagnosticsWriter out(o.out_dir, c, "bemcapsule quasi-steady");

@@ -14,19 +14,19 @@
 #include "mesh/geometry.hpp"
 #include "run.hpp"
 #include "state_check.hpp"
+#include "time_stepper.hpp"
 
 namespace caps::bem {
 
 void run_transient(const Case& c, const RunOptions& o) {
   if (!start_resolved(c)) return run_transient(resolve_start(c, 0.0, 0.0), o);
   const Dynamics d(c);
-  Points x = d.mesh().x;
-  const auto [dt, per_sample, steps] = plan_steps(c, d);
+  TimeStepper stepper(d, false);
+  const long samples = stepper.samples();
   const long per_snapshot = c.run.snapshot_interval > 0
-                                ? std::max(1L, std::lround(c.run.snapshot_interval / dt)) : 0;
+      ? std::max(1L, std::lround(c.run.snapshot_interval / c.run.output_interval)) : 0;
   if (!o.quiet)
-    std::fprintf(stderr, "bemcapsule: %d nodes, dt = %.4g (%s), %ld steps\n", d.mesh().num_nodes(),
-                 dt, c.bem.dt > 0 ? "case file" : "automatic", steps);
+    std::fprintf(stderr, "bemcapsule: %d nodes, %s\n", d.mesh().num_nodes(), stepper.plan().c_str());
 
   DiagnosticsWriter out(o.out_dir, c, "bemcapsule");
   write_identity(out, new_run_identity(c));
@@ -34,32 +34,45 @@ void run_transient(const Case& c, const RunOptions& o) {
   out.add_extra_scalar("tank_treading_revolutions");
   std::unique_ptr<SnapshotWriter> snaps;
   if (per_snapshot > 0) snaps = std::make_unique<SnapshotWriter>(o.out_dir);
-  TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));
-  Progress progress(0.0, c.run.t_end, o.quiet);
   Evaluation e;
+  d.evaluate(d.mesh().x, e);
+  TankTreadingTracker tt(TankTreadingTracker::pick_marker(e.x, centroid(e.x, d.mesh().tri)));
+  Progress progress(0.0, c.run.t_end, o.quiet);
   const SampleTimes sample_time(c.run.output_interval);  // k·Δt from a counter
-  for (long k = 0; k <= steps; ++k) {
-    const double t = sample_time(k / per_sample) + static_cast<double>(k % per_sample) * dt;
-    if (k == steps) d.evaluate(x, e);  // the final state needs its own evaluation
-    else heun_step(d, x, dt, e, false);
-    // e holds x, F, u at time t (before the step); x has advanced to t + dt.
-    const Points& xt = e.x;
-    check_state(c, d, e, t);
-    guard.check(e, x, t);
-    if (k % per_sample == 0) {
-      DiagnosticsSample s = make_sample(t, d.mesh(), xt, e.F, e.u, d.particle().viscosity_ratio(),
-                                        c.flow.shear_rate);
-      if (!c.is_drop()) tt.sample(t, xt, Vec3(s.xc, s.yc, s.zc));
-      s.extras["tank_treading_revolutions"] = c.is_drop() ? NAN : tt.revolutions();
-      out.append(s);
-    }
+  long k = 0;
+  bool row_due = true;
+  // The row of sample k, written once the step from it has passed the guards.
+  auto write_row = [&](const Evaluation& ev, double t) {
+    DiagnosticsSample s = make_sample(t, d.mesh(), ev.x, ev.F, ev.u, d.particle().viscosity_ratio(),
+                                      c.flow.shear_rate);
+    if (!c.is_drop()) tt.sample(t, ev.x, Vec3(s.xc, s.yc, s.zc));
+    s.extras["tank_treading_revolutions"] = c.is_drop() ? NAN : tt.revolutions();
+    out.append(s);
     if (snaps && k % per_snapshot == 0) {
-      const SurfaceFields f = surface_fields(d.particle(), xt, e.F, e.u);
-      snaps->write(t, xt, d.mesh().tri, f.node, f.cell);
+      const SurfaceFields f = surface_fields(d.particle(), ev.x, ev.F, ev.u);
+      snaps->write(t, ev.x, d.mesh().tri, f.node, f.cell);
     }
-    progress.update(t, k);
+    row_due = false;
+  };
+  const auto on_step = [&](const Evaluation& ev, const Points& x_next, double t, double dt) {
+    // ev holds x, F, u at time t (before the step); x_next is the state at t + dt.
+    check_state(c, d, ev, t);
+    guard.check(ev, x_next, t, dt);
+    if (row_due) write_row(ev, t);
+    progress.update(t, stepper.steps());
+    return true;
+  };
+  for (; k < samples; ++k) {
+    row_due = true;
+    stepper.advance(e, sample_time(k), sample_time(k + 1), on_step);
   }
+  const double t_last = sample_time(samples);  // the final state: its own checks and row
+  check_state(c, d, e, t_last);
+  guard.check(e, e.x, t_last, 0.0);
+  write_row(e, t_last);
+  progress.update(t_last, stepper.steps());
   progress.finish();
+  if (!o.quiet) std::fprintf(stderr, "bemcapsule: %s\n", stepper.summary().c_str());
   if (!o.quiet && !tt.periods().empty()) {
     std::fprintf(stderr, "tank-treading periods:");
     for (double T : tt.periods()) std::fprintf(stderr, " %.3f", T);

@@ -93,6 +93,8 @@ std::optional<CaseIssue> find_bound_violation(const Case& c) {
             "above 1 the automatic step exceeds the measured membrane stability limit");
   k.at_most("fronttrack.viscous_tolerance", c.fronttrack.viscous_tolerance, kMaxViscousTolerance,
             "the viscous solve would stop before it converged");
+  k.at_most("bem.tolerance", c.bem.tolerance, 1e-2,
+            "a step error of a hundredth of the radius is no longer a solution");
   k.at_most("run.tolerance", c.run.tolerance, kMaxSteadyTolerance,
             "a height would count as steady while it still changes");
   if (c.run.threads > kMaxThreads)

@@ -86,6 +86,8 @@ void visit_keys(C& c, F&& f) {
   f("fronttrack", "viscous_tolerance", c.fronttrack.viscous_tolerance, pos);
   f("fronttrack", "kernel", c.fronttrack.kernel, Rule{.choices = kKernels});
   f("bem", "dt", c.bem.dt, nonneg);
+  f("bem", "tolerance", c.bem.tolerance, pos);
+  f("bem", "continuation", c.bem.continuation, any);
   f("run", "mode", c.run.mode, Rule{.choices = kModes});
   f("run", "heights", c.run.heights, pos);
   f("run", "tolerance", c.run.tolerance, pos);

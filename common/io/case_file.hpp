@@ -61,7 +61,12 @@ struct FrontTrackParams {
 };
 
 struct BemParams {
-  double dt = 0.0;  // 0: automatic
+  double dt = 0.0;  // > 0: fixed Heun steps of this size; 0: adaptive (bem/time_stepper.hpp)
+  // Adaptive step: local error per step, RMS over the nodes, in units of the radius, > 0.
+  double tolerance = 1e-4;
+  // Quasi-steady: each height after the first starts from the previous height's steady shape,
+  // translated to the new height (heights then run one after another on all threads).
+  bool continuation = true;
 };
 
 // Read by both solvers, so that one case file drives both.

@@ -59,23 +59,23 @@ TEST(BemGuards, StepGuardStopsOnVolumeDriftAndJumpingEdges) {
   Evaluation e;
   d.evaluate(d.mesh().x, e);
   Points next = e.x;
-  EXPECT_NO_THROW(guard.check(e, next, 0.0));
+  EXPECT_NO_THROW(guard.check(e, next, 0.0, 0.0));
   // A rigid translation by ten shortest edges is smooth: no edge changes.
   for (auto& p : next) p += Vec3(10 * d.particle().shortest_edge(), 0, 0);
-  EXPECT_NO_THROW(guard.check(e, next, 0.0));
+  EXPECT_NO_THROW(guard.check(e, next, 0.0, 0.0));
   // One node jumping by a fifth of the shortest edge against its neighbours: unstable.
   next = e.x;
   next[5] += Vec3(0, 0.2 * d.particle().shortest_edge(), 0);
-  EXPECT_THROW(guard.check(e, next, 0.0), SolverError);
+  EXPECT_THROW(guard.check(e, next, 0.0, 0.0), SolverError);
   // The state about to be written has lost 14% of its volume (5% in radius).
   Evaluation shrunk = e;
   for (auto& p : shrunk.x) p = Vec3(0, 1.5, 0) + 0.95 * (p - Vec3(0, 1.5, 0));
   try {
-    guard.check(shrunk, shrunk.x, 2.0);
+    guard.check(shrunk, shrunk.x, 2.0, 0.0);
     ADD_FAILURE() << "a 14% volume loss passed";
   } catch (const SolverError& err) {
     EXPECT_NE(std::string(err.what()).find("volume"), std::string::npos) << err.what();
   }
   for (auto& p : shrunk.x) p = Vec3(0, 1.5, 0) + (0.98 / 0.95) * (p - Vec3(0, 1.5, 0));
-  EXPECT_NO_THROW(guard.check(shrunk, shrunk.x, 2.0));  // −6%: within the bound
+  EXPECT_NO_THROW(guard.check(shrunk, shrunk.x, 2.0, 0.0));  // −6%: within the bound
 }
