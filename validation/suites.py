@@ -188,11 +188,9 @@ def runs(suite):
             "es_a3": {"particle.law": "evans-skalak", "particle.A": 3.0}}
     for name, law in laws.items():
         for e in r.law_eps:
-            # The BEM's automatic step (ε ℓ_min/γ̇) is unstable for the stiff Skalak C = 10
-            # membrane at ε ≤ 0.3 (642 nodes); 0.02 ε/γ̇ is about a fifth of it.
-            stiff = {"bem.dt": _num(0.02 * e)} if name == "sk_c10" else {}
+            # The BEM's adaptive step takes the stiff Skalak C = 10 membrane in its stride.
             out.append(Run(f"fig12_bem_{name}_eps{_num(e)}", "fig12", case, "bemcapsule",
-                           {**bem, **law, **stiff, "run.heights": "[1.5]",
+                           {**bem, **law, "run.heights": "[1.5]",
                             "particle.capillary": e}))
             out.append(Run(f"fig12_ft_{name}_eps{_num(e)}", "fig12", case, "ftcapsule",
                            {**ft, **law, "particle.capillary": e}))

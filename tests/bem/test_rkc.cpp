@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 #include <vector>
+
+#include <omp.h>
 
 #include "diagnostics/shape.hpp"
 #include "dynamics.hpp"
@@ -167,8 +170,7 @@ TEST(RkcStepper, StiffMembraneRunsAdaptivelyWhereTheFixedStepBlowsUp) {
   const std::string adaptive = run_to_end(c, D, evals);
   std::printf("adaptive: %s D = %.4f, %ld evaluations\n", adaptive.c_str(), D, evals);
   EXPECT_EQ(adaptive, "");
-  // Small-deformation theory for Skalak C = 10: D = 25ε/12 × 5C... bounded well below the
-  // neo-Hookean D = 25ε/12 = 0.21 (the stiff area modulus resists); it must be a deformation.
+  // A deformed shape, below the neo-Hookean 25ε/12 = 0.21: the stiff area modulus resists.
   EXPECT_GT(D, 0.02);
   EXPECT_LT(D, 0.21);
   // A stable fixed step (a fifth of the automatic one) needs five times its evaluations.
@@ -178,4 +180,27 @@ TEST(RkcStepper, StiffMembraneRunsAdaptivelyWhereTheFixedStepBlowsUp) {
   EXPECT_EQ(run_to_end(c, D_fixed, evals_fixed), "");
   std::printf("fixed dt = %.4g: D = %.4f, %ld evaluations\n", c.bem.dt, D_fixed, evals_fixed);
   EXPECT_NEAR(D, D_fixed, 0.01 * D_fixed);
+}
+
+TEST(RkcStepper, SameRunWithOneAndTwoThreads) {
+  // A held, adaptive run with the wall: the stages, norms and the power method are serial and
+  // the kernels' sums fixed in order, so the thread count changes no bit of the positions.
+  Case c = stiff_membrane();
+  c.run.t_end = 0.5;
+  const Dynamics d(c);
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    TimeStepper stepper(d, true);
+    Evaluation e;
+    d.evaluate(d.mesh().x, e, true);
+    for (long k = 0; k < stepper.samples(); ++k)
+      stepper.advance(e, k * c.run.output_interval, (k + 1) * c.run.output_interval,
+                      [](const Evaluation&, const Points&, double, double) { return true; });
+    return std::make_pair(e.x, stepper.evaluations());
+  };
+  const int threads = omp_get_max_threads();
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.second, two.second);
+  for (std::size_t n = 0; n < one.first.size(); ++n) ASSERT_EQ(one.first[n], two.first[n]) << n;
 }

@@ -63,9 +63,11 @@ expect 2 "run.t_end" run "$c" --quiet --out "$tmp/r" --set run.t_end=1e300
 expect 2 "run.output_interval" run "$c" --quiet --out "$tmp/r" --set run.output_interval=1e-300
 [ ! -e "$tmp/r" ] || bad "a refused run wrote into its folder"
 
-# 3. Unstable at the automatic step (Skalak C = 10, ε = 0.1): exit 3, only valid rows.
+# 3. Unstable at a fixed step of the neo-Hookean explicit limit (Skalak C = 10, ε = 0.1,
+#    bem.dt = 0.02 = ε ℓ_min; the adaptive step holds it): exit 3, only valid rows.
 expect 3 "unstable" run "$c" --quiet --out "$tmp/u" --set particle.law=skalak --set particle.C=10 \
-  --set particle.capillary=0.1 --set run.output_interval=0.02 --set run.snapshot_interval=0
+  --set particle.capillary=0.1 --set run.output_interval=0.02 --set run.snapshot_interval=0 \
+  --set bem.dt=0.02
 "$py" - "$tmp/u/diagnostics.h5" <<'PY' && ok "rows of the unstable run are valid" || bad "a bad row was written"
 import h5py, sys, numpy as np
 d = h5py.File(sys.argv[1], "r")["diagnostics"]
