@@ -52,7 +52,7 @@ void Rkc::estimate_rho(const Evaluation& e) {
   work_.u = e.u;
   for (int it = 1; it <= kRhoIterations; ++it) {
     eval_(v, work_);
-    ++stats_.evaluations;
+    ++stats_.evaluations, ++stats_.rho_evaluations;
     Points& d = work_.w;
     for (std::size_t k = 0; k < n; ++k) d[k] -= e.w[k];
     const double df = norm2(d);

@@ -18,7 +18,7 @@
 namespace caps::bem {
 
 struct RkcStats {
-  long steps = 0, rejected = 0, evaluations = 0, rho_estimates = 0;
+  long steps = 0, rejected = 0, evaluations = 0, rho_estimates = 0, rho_evaluations = 0;
   int max_stages = 0;
   double rho = 0;  // the last spectral-radius estimate (with the 1.2 safety)
 };

@@ -80,8 +80,8 @@ std::string TimeStepper::summary() const {
   if (rkc_) {
     const RkcStats& s = rkc_->stats();
     std::snprintf(buf, sizeof buf, "%ld adaptive steps (%ld rejected, at most %d stages, rho = %.3g "
-                  "from %ld estimates), %ld evaluations", s.steps, s.rejected, s.max_stages, s.rho,
-                  s.rho_estimates, evaluations());
+                  "from %ld estimates of %ld evaluations), %ld evaluations", s.steps, s.rejected,
+                  s.max_stages, s.rho, s.rho_estimates, s.rho_evaluations, evaluations());
   } else {
     std::snprintf(buf, sizeof buf, "%ld steps of %.4g, %ld evaluations", fixed_steps_, plan_.dt,
                   evaluations());

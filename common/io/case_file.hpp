@@ -66,7 +66,7 @@ struct BemParams {
   double tolerance = 1e-4;
   // Quasi-steady: each height after the first starts from the previous height's steady shape,
   // translated to the new height (heights then run one after another on all threads).
-  bool continuation = true;
+  bool continuation = false;
 };
 
 // Read by both solvers, so that one case file drives both.
