@@ -67,6 +67,19 @@ TEST(BemGuards, StepGuardStopsOnVolumeDriftAndJumpingEdges) {
   next = e.x;
   next[5] += Vec3(0, 0.2 * d.particle().shortest_edge(), 0);
   EXPECT_THROW(guard.check(e, next, 0.0, 0.0), SolverError);
+  // A long adaptive step (Δt = 0.3/γ̇): the shear turns every edge by about γ̇Δt/2 and
+  // stretches it, which passes. The bound loosens by 2γ̇Δt × the edge, so a node jump on top
+  // must be larger to be caught; an unstable step's jumps grow geometrically (guards.hpp).
+  for (double dt : {0.05, 0.3}) {
+    Points sheared = e.x;
+    for (auto& p : sheared) p += Vec3(dt * (p.y() - 1.5), 0, 0);
+    if (dt > 0.1) {
+      EXPECT_THROW(guard.check(e, sheared, 0.0, 0.0), SolverError);
+    }
+    EXPECT_NO_THROW(guard.check(e, sheared, 0.0, dt)) << dt;
+    sheared[5] += Vec3(0, (dt < 0.1 ? 0.5 : 1.0) * d.particle().shortest_edge(), 0);
+    EXPECT_THROW(guard.check(e, sheared, 0.0, dt), SolverError) << dt;
+  }
   // The state about to be written has lost 14% of its volume (5% in radius).
   Evaluation shrunk = e;
   for (auto& p : shrunk.x) p = Vec3(0, 1.5, 0) + 0.95 * (p - Vec3(0, 1.5, 0));
