@@ -80,3 +80,23 @@ TEST(BemOutput, SnapshotsCarryTheMembraneArrays) {
   EXPECT_GT(Jmax, 1e-3);  // deformed by t = 0.3
   EXPECT_LT(Jmax, 0.5);
 }
+
+TEST(BemOutput, ContinuationStartsFromTheNeighboursShapeAtTheNewHeight) {
+  // Two held heights; with continuation the second starts deformed (the first one's last
+  // shape), its centroid moved to (x0, h, z0); without it, from the sphere (D = 0 to round-off).
+  const std::vector<std::string> held = {"run.mode=\"quasi-steady\"", "run.heights=[2.0, 2.5]",
+                                         "run.t_end=0.5"};
+  for (bool cont : {false, true}) {
+    std::vector<std::string> sets = held;
+    sets.push_back(std::string("bem.continuation=") + (cont ? "true" : "false"));
+    const fs::path dir = fresh_dir(cont ? "continued" : "fresh");
+    bem::run_quasi_steady(parse_case(kCase, "test", sets), {dir, true});
+    const auto first = read_diagnostics(dir / "h_2" / "diagnostics.h5");
+    const auto second = read_diagnostics(dir / "h_2.5" / "diagnostics.h5");
+    EXPECT_LT(first.at("D")[0], 1e-12);
+    EXPECT_NEAR(second.at("yc")[0], 2.5, 1e-12);
+    EXPECT_NEAR(second.at("xc")[0], 0.0, 1e-12);
+    if (cont) EXPECT_NEAR(second.at("D")[0], first.at("D").back(), 1e-12);
+    else EXPECT_LT(second.at("D")[0], 1e-12);
+  }
+}
