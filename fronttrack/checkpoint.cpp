@@ -30,6 +30,11 @@ void visit_state(S& s, D& next_sample, D& next_snapshot, F&& f) {
   f("Nu", fl.N_prev.u.data);
   f("Nv", fl.N_prev.v.data);
   f("Nw", fl.N_prev.w.data);
+  if (s.viscosity()) {  // λ ≠ 1: uⁿ⁻¹ of the semi-implicit viscous step's extrapolation
+    f("u_prev", fl.u_prev.u.data);
+    f("v_prev", fl.u_prev.v.data);
+    f("w_prev", fl.u_prev.w.data);
+  }
   f("X", s.X);
   f("t", s.t);
   f("steps", s.steps);

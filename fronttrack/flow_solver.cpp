@@ -1,5 +1,6 @@
 #include "flow_solver.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "operators.hpp"
@@ -11,6 +12,7 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
       p(g, g.ny),
       N_prev(g),
       p_prev(g, g.ny),
+      u_prev(g),
       g_(g),
       props_(props),
       // Estimate plans are deterministic: a resumed run then repeats an uninterrupted one bitwise.
@@ -24,7 +26,8 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
       div_(g, g.ny),
       phi_(g, g.ny),
       rhs_p_(g, g.ny),
-      adv_work_(g) {}
+      adv_work_(g),
+      u_ext_(g) {}
 
 void FlowSolver::set_couette() {
   for (int j = 0; j < g_.ny; ++j)
@@ -38,16 +41,17 @@ void FlowSolver::set_couette() {
   have_history = false;
 }
 
-void FlowSolver::set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance) {
+void FlowSolver::set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance,
+                               ViscousScheme scheme) {
   if ((mu_n == nullptr) != (mu_np1 == nullptr))
     throw std::invalid_argument("FlowSolver::set_viscosity: give both μⁿ and μⁿ⁺¹ or neither");
   mu_n_ = mu_n;
   mu_ = mu_np1;
   viscous_tol_ = tolerance;
-  if (mu_ && !viscous_solve_) {
+  scheme_ = scheme;
+  if (mu_ && !stress_div_) stress_div_ = std::make_unique<StressDivergence>(g_);
+  if (mu_ && scheme_ == ViscousScheme::ConjugateGradient && !viscous_solve_)
     viscous_solve_ = std::make_unique<ViscousSolve>(g_);
-    stress_div_ = std::make_unique<StressDivergence>(g_);
-  }
 }
 
 void FlowSolver::step(double dt, const Velocity& f) {
@@ -118,26 +122,71 @@ void FlowSolver::predict_uniform(double a, double r, const Velocity& f) {
   solve_u_.solve(a, b, rhs_.w, u.w);
 }
 
-void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
-  // rhs = a uⁿ − ρ AB2(N) + ½ ∇·τ(μⁿ, uⁿ; U) + ½ (top-wall part of ∇·τ(μⁿ⁺¹, u*; U)) + f − p̃
-  const double U = props_.U_top;
-  stress_div_->apply(*mu_n_, u, lap_, U);
-  for (Field* fl : {&lap_.u, &lap_.v, &lap_.w})
-    for (double& x : fl->data) x *= 0.5;
-  assemble_rhs(a, r, lap_, f);
-  add_top_wall_term(*mu_, U, 0.5, rhs_.u);
-  // Pressure predictor extrapolated in time, p̃ = pⁿ + r(pⁿ − pⁿ⁻¹), so that the increment φ is
-  // O(Δt²): the splitting error of a variable μ, Δt ∇·(μ ∇∇φ)/ρ − μ∇(Δt ∇²φ/ρ), is not a
-  // gradient and acts on the interface where the Laplace pressure moves with the particle.
+// Pressure predictor extrapolated in time, p̃ = pⁿ + r(pⁿ − pⁿ⁻¹), so that the increment φ is
+// O(Δt²): the splitting error of a variable μ, Δt ∇·(μ ∇∇φ)/ρ − μ∇(Δt ∇²φ/ρ), is not a
+// gradient and acts on the interface where the Laplace pressure moves with the particle.
+void FlowSolver::pressure_extrapolation(double r) {
   if (!have_history) p_prev = p;
   for (std::size_t m = 0; m < p.data.size(); ++m) {
     const double pn = p.data[m];
     p.data[m] = pn + r * (pn - p_prev.data[m]);
     p_prev.data[m] = pn;
   }
+}
+
+void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
+  const double U = props_.U_top;
+  if (scheme_ == ViscousScheme::ConjugateGradient) {
+    // rhs = a uⁿ − ρ AB2(N) + ½ V(μⁿ, uⁿ; U) + ½ (top-wall part of V(μⁿ⁺¹, u*; U)) + f − ∇p̃
+    stress_div_->apply(*mu_n_, u, lap_, U);
+    for (Field* fl : {&lap_.u, &lap_.v, &lap_.w})
+      for (double& x : fl->data) x *= 0.5;
+    assemble_rhs(a, r, lap_, f);
+    add_top_wall_term(*mu_, U, 0.5, rhs_.u);
+    pressure_extrapolation(r);
+    add_gradient(p, -1.0, rhs_);
+    // u* starts from uⁿ (stored in u).
+    last_viscous_iterations = viscous_solve_->solve(a, 0.5, *mu_, rhs_, u, viscous_tol_);
+    return;
+  }
+  // SemiImplicit: rhs = a uⁿ − ρ AB2(N) + ½ V(μⁿ, uⁿ; U) + ½ V(μⁿ⁺¹, ũ; U) − ½ μ₀ ∇²ũ + f − ∇p̃,
+  // the wall value U entering V and ∇² alike (so it cancels at the fixed point ũ = u*).
+  const double b0 = 0.5 * std::max(mu_->bound, mu_->max);  // ½ μ₀
+  if (!have_history) u_prev = u;
+  const Field* un[3] = {&u.u, &u.v, &u.w};
+  Field* up[3] = {&u_prev.u, &u_prev.v, &u_prev.w};
+  Field* ue[3] = {&u_ext_.u, &u_ext_.v, &u_ext_.w};
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t n = un[c]->data.size();
+    const double* x = un[c]->data.data();
+    double* xp = up[c]->data.data();
+    double* xe = ue[c]->data.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m) {
+      xe[m] = x[m] + r * (x[m] - xp[m]);
+      xp[m] = x[m];
+    }
+  }
+  stress_div_->apply(*mu_n_, u, lap_, U);
+  stress_div_->apply(*mu_, u_ext_, rhs_, U);
+  auto add = [](double s, const Field& x, double t, Field& y) {  // y = t y + s x
+    const std::size_t n = x.data.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m) y.data[m] = t * y.data[m] + s * x.data[m];
+  };
+  add(0.5, rhs_.u, 0.5, lap_.u), add(0.5, rhs_.v, 0.5, lap_.v), add(0.5, rhs_.w, 0.5, lap_.w);
+  // rhs = −½ μ₀ ∇²ũ (apply: a φ − b ∇²φ), added to lap.
+  solve_u_.apply(0.0, b0, u_ext_.u, rhs_.u, 0.0, U);
+  solve_v_.apply(0.0, b0, u_ext_.v, rhs_.v);
+  solve_u_.apply(0.0, b0, u_ext_.w, rhs_.w);
+  add(1.0, rhs_.u, 1.0, lap_.u), add(1.0, rhs_.v, 1.0, lap_.v), add(1.0, rhs_.w, 1.0, lap_.w);
+  assemble_rhs(a, r, lap_, f);
+  pressure_extrapolation(r);
   add_gradient(p, -1.0, rhs_);
-  // u* starts from uⁿ (stored in u).
-  last_viscous_iterations = viscous_solve_->solve(a, 0.5, *mu_, rhs_, u, viscous_tol_);
+  solve_u_.solve(a, b0, rhs_.u, u.u, 0.0, U);
+  solve_v_.solve(a, b0, rhs_.v, u.v);
+  solve_u_.solve(a, b0, rhs_.w, u.w);
+  last_viscous_iterations = 1;
 }
 
 }  // namespace caps::ft

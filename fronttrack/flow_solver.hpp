@@ -6,14 +6,26 @@
 //   2. projection: ∇²φ = (ρ/Δt)∇·u* (Neumann walls), u = u* − (Δt/ρ)∇φ;
 //   3. pressure update in rotational form: pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*.
 // Walls: u = w = 0 at y = 0; u = U, w = 0 at y = L_y; v = 0 on both.
-// Variable viscosity (λ ≠ 1, set_viscosity): the viscous term is the full ∇·[μ(∇u + ∇uᵀ)]
+// Variable viscosity (λ ≠ 1, set_viscosity): the viscous term is the full ∇·[μ(∇u + ∇uᵀ)] = V(μ, u)
 // (viscosity.hpp), Crank–Nicolson with each half at its own time level,
-//   ½ ∇·[μⁿ⁺¹(∇u* + ∇u*ᵀ)] + ½ ∇·[μⁿ(∇uⁿ + ∇uⁿᵀ)],
+//   ½ V(μⁿ⁺¹, u*) + ½ V(μⁿ, uⁿ),
 // so that each velocity field meets the viscosity jump where its own interface is (μ of the
-// midpoint front applied to uⁿ puts a spurious stress on a moving interface). The predictor is
-// solved by preconditioned conjugate gradients (viscous_solve.hpp); the rotational pressure
-// update uses the local cell-centre μⁿ⁺¹, pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u* (exact for uniform μ, a
-// consistent O(Δt) pressure correction otherwise).
+// midpoint front applied to uⁿ puts a spurious stress on a moving interface). Two ways to solve
+// the predictor (ViscousScheme):
+//   SemiImplicit (default): a constant μ₀ = Viscosity::bound ≥ μ_max is implicit and the rest
+//     explicit on the extrapolated velocity ũ = uⁿ + r(uⁿ − uⁿ⁻¹),
+//       (ρ/Δt − (μ₀/2)∇²) u* = … + ½[V(μⁿ⁺¹, ũ) − μ₀∇²ũ],
+//     one FFT solve per component as for uniform μ. The lagged term is O(Δt²) (u* − ũ = O(Δt²)),
+//     so the step stays second order, and a steady flow (ũ = u* = uⁿ) is the exact fixed point
+//     of the fully implicit step. Stability, frozen coefficients: for a mode of −∇² eigenvalue K
+//     and β = μ/μ₀ ∈ (0, 1] the two-step recursion has roots |z| ≤ 1 for every ρK/Δt (checked
+//     over 10⁻³ ≤ μ₀KΔt/ρ ≤ 10⁷; stiff limit z² − (2 − 3β)z + (1 − β) = 0, |z|² = 1 − β for
+//     β < 8/9): no time-step limit from the viscous term, and damping of the stiff modes
+//     where μ < μ₀. μ₀ < μ_max would be unstable (β > 1), hence the bound.
+//   ConjugateGradient: the implicit half solved exactly (to the tolerance) by preconditioned
+//     conjugate gradients (viscous_solve.hpp), 14–23 iterations of three FFT solves at λ = 0.2–5.
+// The rotational pressure update uses the local cell-centre μⁿ⁺¹, pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*
+// (exact for uniform μ, a consistent O(Δt) pressure correction otherwise).
 #include <memory>
 
 #include "fft_solver.hpp"
@@ -31,6 +43,8 @@ struct FluidProperties {
   double U_top = 10.0; // top-wall speed γ̇ L_y
 };
 
+enum class ViscousScheme { SemiImplicit, ConjugateGradient };
+
 class FlowSolver {
  public:
   FlowSolver(const Grid& g, FluidProperties props);
@@ -40,8 +54,12 @@ class FlowSolver {
   StepTimers timers;
   // Variable viscosity for the following steps: μⁿ and μⁿ⁺¹ of each step (nullptr: the uniform μ
   // of the properties). The objects must outlive their use; their values change between steps.
-  void set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance = 1e-9);
-  int last_viscous_iterations = 0;  // conjugate-gradient iterations of the last step (λ ≠ 1)
+  // tolerance: the relative residual of the ConjugateGradient scheme (unused by SemiImplicit).
+  void set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance = 1e-9,
+                     ViscousScheme scheme = ViscousScheme::SemiImplicit);
+  // Iterations of the last step's viscous solve (λ ≠ 1): conjugate-gradient iterations, or 1
+  // (one constant-coefficient solve) for SemiImplicit.
+  int last_viscous_iterations = 0;
 
   const Grid& grid() const { return g_; }
   Velocity u;
@@ -50,6 +68,7 @@ class FlowSolver {
   // State for checkpoints: the advection history and the previous step.
   Velocity N_prev;
   Field p_prev;  // λ ≠ 1: pⁿ⁻¹ of the pressure extrapolation
+  Velocity u_prev;  // λ ≠ 1, SemiImplicit: uⁿ⁻¹ of the velocity extrapolation ũ
   double dt_prev = 0.0;
   bool have_history = false;
 
@@ -62,11 +81,14 @@ class FlowSolver {
   AdvectionWork adv_work_;
   const Viscosity *mu_n_ = nullptr, *mu_ = nullptr;  // μⁿ, μⁿ⁺¹
   double viscous_tol_ = 1e-9;
+  ViscousScheme scheme_ = ViscousScheme::SemiImplicit;
+  Velocity u_ext_;  // ũ (SemiImplicit)
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;
   void assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f);
   void predict_uniform(double a, double r, const Velocity& f);
   void predict_variable(double a, double r, const Velocity& f);
+  void pressure_extrapolation(double r);
 };
 
 }  // namespace caps::ft

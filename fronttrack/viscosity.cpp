@@ -9,8 +9,10 @@ namespace caps::ft {
 namespace {
 inline int prev(int i, int n) { return i == 0 ? n - 1 : i - 1; }
 inline int next(int i, int n) { return i == n - 1 ? 0 : i + 1; }
-inline double harmonic4(double a, double b, double c, double d) {
-  return 4.0 / (1.0 / a + 1.0 / b + 1.0 / c + 1.0 / d);
+// Harmonic mean of four values from their reciprocals (the same roundings as
+// 4/(1/a + 1/b + 1/c + 1/d), one division instead of five).
+inline double harmonic4(double ia, double ib, double ic, double id) {
+  return 4.0 / (ia + ib + ic + id);
 }
 }  // namespace
 
@@ -20,17 +22,21 @@ Viscosity::Viscosity(const Grid& g)
 void Viscosity::set_from_indicator(const Field& I, double mu_m, double lambda) {
   for (std::size_t m = 0; m < I.data.size(); ++m)
     centre.data[m] = mu_m * (1.0 + (lambda - 1.0) * I.data[m]);
+  bound = mu_m * std::max(1.0, lambda);
   update_edges();
 }
 
 void Viscosity::set_uniform(double mu) {
   std::fill(centre.data.begin(), centre.data.end(), mu);
+  bound = mu;
   update_edges();
 }
 
 void Viscosity::update_edges() {
   const Grid& g = centre.g;
-  const Field& c = centre;
+  inverse_.resize(centre.data.size());
+  for (std::size_t m = 0; m < inverse_.size(); ++m) inverse_[m] = 1.0 / centre.data[m];
+  auto c = [&](int i, int j, int k) { return inverse_[g.at(i, j, k)]; };
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= g.ny; ++j) {
     // Cells below / above the edge plane j; at a wall the even (Neumann) ghost of μ.
@@ -46,7 +52,7 @@ void Viscosity::update_edges() {
       }
     }
   }
-  const auto [lo, hi] = std::minmax_element(c.data.begin(), c.data.end());
+  const auto [lo, hi] = std::minmax_element(centre.data.begin(), centre.data.end());
   min = *lo;
   max = *hi;
 }

@@ -19,6 +19,8 @@
 // hence symmetric and negative semi-definite: (a − c ∇·τ) is SPD for a, c > 0 and conjugate
 // gradients apply (viscous_solve.hpp). For constant μ and ∇_h·u = 0 it equals μ∇²_h u of
 // fft_solver.hpp.
+#include <vector>
+
 #include "grid.hpp"
 
 namespace caps::ft {
@@ -27,12 +29,19 @@ struct Viscosity {
   explicit Viscosity(const Grid& g);
   Field centre, xy, yz, xz;
   double min = 1.0, max = 1.0;  // over the cell centres
+  // A bound ≥ max fixed for a run, μ_m max(1, λ) (set_from_indicator) or μ (set_uniform): the
+  // constant implicit viscosity μ₀ of the semi-implicit step (flow_solver.hpp) then does not
+  // change from step to step, so its FFT factorisation is reused.
+  double bound = 0.0;
   // μ = mu_m (1 + (lambda − 1) I), I at the cell centres.
   void set_from_indicator(const Field& I, double mu_m, double lambda);
   // Uniform μ (tests, and λ = 1).
   void set_uniform(double mu);
   // The edge values from the centre values (harmonic means) and min, max.
   void update_edges();
+
+ private:
+  std::vector<double> inverse_;  // 1/μ at the centres (update_edges' work space)
 };
 
 // Work space of the stress divergence: the six stress components.
