@@ -1,6 +1,7 @@
 #include "viscosity.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include "walls.hpp"
 
@@ -65,56 +66,115 @@ void StressDivergence::apply(const Viscosity& mu, const Velocity& u, Velocity& o
   const Grid& g = u.u.g;
   const int nx = g.nx, ny = g.ny, nz = g.nz;
   const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
-  // u and w below / above the walls: the no-slip ghosts (walls.hpp).
+  // u and w below / above the walls: the no-slip ghosts (walls.hpp), built into one row each
+  // where a stencil reaches past a wall; every other row is read in place. The rows are walked
+  // with i − 1, i + 1 inside and the periodic ends done apart, so that the body vectorises; the
+  // arithmetic is that of the stencils in the header, in the same order.
   const WallValues wall_u{0.0, u_top}, wall_w{};
-  auto U = [&](int i, int j, int k) {
-    return value_at(u.u, Loc::XFace, Bc::Dirichlet, wall_u, i, j, k);
-  };
-  auto W = [&](int i, int j, int k) {
-    return value_at(u.w, Loc::ZFace, Bc::Dirichlet, wall_w, i, j, k);
-  };
+  const Ghost u_lo = reflect(-1, ny, Loc::XFace, Bc::Dirichlet),
+              u_hi = reflect(ny, ny, Loc::XFace, Bc::Dirichlet);
   // Stresses.
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j)
-    for (int k = 0; k < nz; ++k) {
-      const int km = prev(k, nz), kp = next(k, nz);
-      for (int i = 0; i < nx; ++i) {
-        const int im = prev(i, nx), ip = next(i, nx);
-        txy_(i, j, k) = mu.xy(i, j, k) * ((U(i, j, k) - U(i, j - 1, k)) * iy +
-                                          (u.v(i, j, k) - u.v(im, j, k)) * ix);
-        tyz_(i, j, k) = mu.yz(i, j, k) * ((u.v(i, j, k) - u.v(i, j, km)) * iz +
-                                          (W(i, j, k) - W(i, j - 1, k)) * iy);
+#pragma omp parallel
+  {
+    std::vector<double> gu(nx), gw(nx);  // ghost rows of u and w
+#pragma omp for schedule(static)
+    for (int j = 0; j <= ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        const int km = prev(k, nz), kp = next(k, nz);
+        // Rows of u, w at j and j − 1 (ghosts at the walls).
+        const double *Uc, *Ud, *Wc, *Wd;
+        if (j == 0) {
+          for (int i = 0; i < nx; ++i) {
+            gu[i] = ghost_value(u_lo, u.u(i, 0, k), wall_u);
+            gw[i] = ghost_value(u_lo, u.w(i, 0, k), wall_w);
+          }
+          Ud = gu.data(), Wd = gw.data();
+          Uc = &u.u.data[g.at(0, j, k)], Wc = &u.w.data[g.at(0, j, k)];
+        } else if (j == ny) {
+          for (int i = 0; i < nx; ++i) {
+            gu[i] = ghost_value(u_hi, u.u(i, ny - 1, k), wall_u);
+            gw[i] = ghost_value(u_hi, u.w(i, ny - 1, k), wall_w);
+          }
+          Uc = gu.data(), Wc = gw.data();
+          Ud = &u.u.data[g.at(0, j - 1, k)], Wd = &u.w.data[g.at(0, j - 1, k)];
+        } else {
+          Uc = &u.u.data[g.at(0, j, k)], Wc = &u.w.data[g.at(0, j, k)];
+          Ud = &u.u.data[g.at(0, j - 1, k)], Wd = &u.w.data[g.at(0, j - 1, k)];
+        }
+        const double* V = &u.v.data[g.at(0, j, k)];
+        const double* Vkm = &u.v.data[g.at(0, j, km)];
+        const double* mxy = &mu.xy.data[g.at(0, j, k)];
+        const double* myz = &mu.yz.data[g.at(0, j, k)];
+        double* sxy = &txy_.data[g.at(0, j, k)];
+        double* syz = &tyz_.data[g.at(0, j, k)];
+        auto edges = [&](int i, int im) {
+          sxy[i] = mxy[i] * ((Uc[i] - Ud[i]) * iy + (V[i] - V[im]) * ix);
+          syz[i] = myz[i] * ((V[i] - Vkm[i]) * iz + (Wc[i] - Wd[i]) * iy);
+        };
+        edges(0, nx - 1);
+        for (int i = 1; i < nx; ++i) edges(i, i - 1);
         if (j == ny) continue;
-        const double m2 = 2.0 * mu.centre(i, j, k);
-        txx_(i, j, k) = m2 * (u.u(ip, j, k) - u.u(i, j, k)) * ix;
-        tyy_(i, j, k) = m2 * (u.v(i, j + 1, k) - u.v(i, j, k)) * iy;
-        tzz_(i, j, k) = m2 * (u.w(i, j, kp) - u.w(i, j, k)) * iz;
-        txz_(i, j, k) = mu.xz(i, j, k) * ((u.u(i, j, k) - u.u(i, j, km)) * iz +
-                                          (u.w(i, j, k) - u.w(im, j, k)) * ix);
+        const double* Vp = &u.v.data[g.at(0, j + 1, k)];
+        const double* Ukm = &u.u.data[g.at(0, j, km)];
+        const double* Wkp = &u.w.data[g.at(0, j, kp)];
+        const double* mc = &mu.centre.data[g.at(0, j, k)];
+        const double* mxz = &mu.xz.data[g.at(0, j, k)];
+        double* sxx = &txx_.data[g.at(0, j, k)];
+        double* syy = &tyy_.data[g.at(0, j, k)];
+        double* szz = &tzz_.data[g.at(0, j, k)];
+        double* sxz = &txz_.data[g.at(0, j, k)];
+        auto cells = [&](int i, int im, int ip) {
+          const double m2 = 2.0 * mc[i];
+          sxx[i] = m2 * (Uc[ip] - Uc[i]) * ix;
+          syy[i] = m2 * (Vp[i] - V[i]) * iy;
+          szz[i] = m2 * (Wkp[i] - Wc[i]) * iz;
+          sxz[i] = mxz[i] * ((Uc[i] - Ukm[i]) * iz + (Wc[i] - Wc[im]) * ix);
+        };
+        cells(0, nx - 1, nx > 1 ? 1 : 0);
+        for (int i = 1; i < nx - 1; ++i) cells(i, i - 1, i + 1);
+        if (nx > 1) cells(nx - 1, nx - 2, 0);
       }
-    }
+  }
   // Divergence on the faces.
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= ny; ++j)
     for (int k = 0; k < nz; ++k) {
       const int km = prev(k, nz), kp = next(k, nz);
-      for (int i = 0; i < nx; ++i) {
-        const int im = prev(i, nx), ip = next(i, nx);
-        if (j == 0 || j == ny) {
-          out.v(i, j, k) = 0.0;
-        } else {
-          out.v(i, j, k) = (txy_(ip, j, k) - txy_(i, j, k)) * ix +
-                           (tyy_(i, j, k) - tyy_(i, j - 1, k)) * iy +
-                           (tyz_(i, j, kp) - tyz_(i, j, k)) * iz;
-        }
-        if (j == ny) continue;
-        out.u(i, j, k) = (txx_(i, j, k) - txx_(im, j, k)) * ix +
-                         (txy_(i, j + 1, k) - txy_(i, j, k)) * iy +
-                         (txz_(i, j, kp) - txz_(i, j, k)) * iz;
-        out.w(i, j, k) = (txz_(ip, j, k) - txz_(i, j, k)) * ix +
-                         (tyz_(i, j + 1, k) - tyz_(i, j, k)) * iy +
-                         (tzz_(i, j, k) - tzz_(i, j, km)) * iz;
+      const std::size_t o = g.at(0, j, k);
+      double* ov = &out.v.data[o];
+      if (j == 0 || j == ny) {
+        std::fill(ov, ov + nx, 0.0);
+      } else {
+        const double* sxy = &txy_.data[o];
+        const double* syy = &tyy_.data[o];
+        const double* syy_d = &tyy_.data[g.at(0, j - 1, k)];
+        const double* syz = &tyz_.data[o];
+        const double* syz_p = &tyz_.data[g.at(0, j, kp)];
+        auto face_v = [&](int i, int ip) {
+          ov[i] = (sxy[ip] - sxy[i]) * ix + (syy[i] - syy_d[i]) * iy + (syz_p[i] - syz[i]) * iz;
+        };
+        for (int i = 0; i < nx - 1; ++i) face_v(i, i + 1);
+        face_v(nx - 1, 0);
       }
+      if (j == ny) continue;
+      const double* sxx = &txx_.data[o];
+      const double* sxy = &txy_.data[o];
+      const double* sxy_u = &txy_.data[g.at(0, j + 1, k)];
+      const double* sxz = &txz_.data[o];
+      const double* sxz_p = &txz_.data[g.at(0, j, kp)];
+      const double* syz = &tyz_.data[o];
+      const double* syz_u = &tyz_.data[g.at(0, j + 1, k)];
+      const double* szz = &tzz_.data[o];
+      const double* szz_m = &tzz_.data[g.at(0, j, km)];
+      double* ou = &out.u.data[o];
+      double* ow = &out.w.data[o];
+      auto faces = [&](int i, int im, int ip) {
+        ou[i] = (sxx[i] - sxx[im]) * ix + (sxy_u[i] - sxy[i]) * iy + (sxz_p[i] - sxz[i]) * iz;
+        ow[i] = (sxz[ip] - sxz[i]) * ix + (syz_u[i] - syz[i]) * iy + (szz[i] - szz_m[i]) * iz;
+      };
+      faces(0, nx - 1, nx > 1 ? 1 : 0);
+      for (int i = 1; i < nx - 1; ++i) faces(i, i - 1, i + 1);
+      if (nx > 1) faces(nx - 1, nx - 2, 0);
     }
 }
 
