@@ -60,4 +60,17 @@ struct Velocity {
 
 inline int wrap(int i, int n) { return ((i % n) + n) % n; }
 
+// body(i, i − 1, i + 1) for i = 0..n−1 with periodic neighbours: the two ends apart, so that the
+// interior loop has plain neighbours and vectorises (the operators' row loops).
+template <class F>
+inline void for_each_periodic(int n, F&& body) {
+  if (n == 1) {
+    body(0, 0, 0);
+    return;
+  }
+  body(0, n - 1, 1);
+  for (int i = 1; i < n - 1; ++i) body(i, i - 1, i + 1);
+  body(n - 1, n - 2, 0);
+}
+
 }  // namespace caps::ft

@@ -5,17 +5,26 @@
 
 namespace caps::ft {
 
+// The loops below walk rows of fixed (j, k) with for_each_periodic (grid.hpp); the arithmetic
+// of each value is written as in the stencil formulas, so the order does not change a bit.
+
 void divergence(const Velocity& u, Field& div) {
   const Grid& g = u.u.g;
   const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < g.ny; ++j)
-    for (int k = 0; k < g.nz; ++k)
-      for (int i = 0; i < g.nx; ++i) {
-        const int ip = wrap(i + 1, g.nx), kp = wrap(k + 1, g.nz);
-        div(i, j, k) = (u.u(ip, j, k) - u.u(i, j, k)) * ix + (u.v(i, j + 1, k) - u.v(i, j, k)) * iy +
-                       (u.w(i, j, kp) - u.w(i, j, k)) * iz;
-      }
+    for (int k = 0; k < g.nz; ++k) {
+      const int kp = wrap(k + 1, g.nz);
+      const double* U = &u.u.data[g.at(0, j, k)];
+      const double* V0 = &u.v.data[g.at(0, j, k)];
+      const double* V1 = &u.v.data[g.at(0, j + 1, k)];
+      const double* W0 = &u.w.data[g.at(0, j, k)];
+      const double* Wp = &u.w.data[g.at(0, j, kp)];
+      double* D = &div.data[g.at(0, j, k)];
+      for_each_periodic(g.nx, [&](int i, int, int ip) {
+        D[i] = (U[ip] - U[i]) * ix + (V1[i] - V0[i]) * iy + (Wp[i] - W0[i]) * iz;
+      });
+    }
 }
 
 void add_gradient(const Field& phi, double s, Velocity& u) {
@@ -23,13 +32,22 @@ void add_gradient(const Field& phi, double s, Velocity& u) {
   const double ix = s / g.dx(), iy = s / g.dy(), iz = s / g.dz();
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < g.ny; ++j)
-    for (int k = 0; k < g.nz; ++k)
-      for (int i = 0; i < g.nx; ++i) {
-        const int im = wrap(i - 1, g.nx), km = wrap(k - 1, g.nz);
-        u.u(i, j, k) += (phi(i, j, k) - phi(im, j, k)) * ix;
-        u.w(i, j, k) += (phi(i, j, k) - phi(i, j, km)) * iz;
-        if (j > 0) u.v(i, j, k) += (phi(i, j, k) - phi(i, j - 1, k)) * iy;
+    for (int k = 0; k < g.nz; ++k) {
+      const int km = wrap(k - 1, g.nz);
+      const double* P = &phi.data[g.at(0, j, k)];
+      const double* Pkm = &phi.data[g.at(0, j, km)];
+      double* Uu = &u.u.data[g.at(0, j, k)];
+      double* Uw = &u.w.data[g.at(0, j, k)];
+      for_each_periodic(g.nx, [&](int i, int im, int) {
+        Uu[i] += (P[i] - P[im]) * ix;
+        Uw[i] += (P[i] - Pkm[i]) * iz;
+      });
+      if (j > 0) {
+        const double* Pjm = &phi.data[g.at(0, j - 1, k)];
+        double* Uv = &u.v.data[g.at(0, j, k)];
+        for (int i = 0; i < g.nx; ++i) Uv[i] += (P[i] - Pjm[i]) * iy;
       }
+    }
 }
 
 void advection(const Velocity& q, Velocity& N) {
@@ -45,47 +63,60 @@ void advection(const Velocity& q, Velocity& N, AdvectionWork& work) {
   const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
   const Field &u = q.u, &v = q.v, &w = q.w;
   Field &UV = work.uv, &UW = work.uw, &VW = work.vw;
+  auto row = [&](const Field& f, int j, int k) { return &f.data[g.at(0, j, k)]; };
+  auto out = [&](Field& f, int j, int k) { return &f.data[g.at(0, j, k)]; };
   // Edge products, each computed once, e.g. uv at the x–y edge (i dx, j dy): u averaged in y
   // times v averaged in x. uv and vw vanish on the wall planes j = 0, ny, where v = 0.
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= ny; ++j)
     for (int k = 0; k < nz; ++k) {
       const int km = k == 0 ? nz - 1 : k - 1;
-      for (int i = 0; i < nx; ++i) {
-        const int im = i == 0 ? nx - 1 : i - 1;
-        if (j == 0 || j == ny) {
-          UV(i, j, k) = VW(i, j, k) = 0.0;
-        } else {
-          UV(i, j, k) = 0.25 * (u(i, j - 1, k) + u(i, j, k)) * (v(im, j, k) + v(i, j, k));
-          VW(i, j, k) = 0.25 * (v(i, j, km) + v(i, j, k)) * (w(i, j - 1, k) + w(i, j, k));
-        }
-        if (j < ny) UW(i, j, k) = 0.25 * (u(i, j, km) + u(i, j, k)) * (w(im, j, k) + w(i, j, k));
+      double *uv = out(UV, j, k), *vw = out(VW, j, k);
+      if (j == 0 || j == ny) {
+        std::fill(uv, uv + nx, 0.0);
+        std::fill(vw, vw + nx, 0.0);
+      } else {
+        const double *Uj = row(u, j, k), *Ujm = row(u, j - 1, k), *Vj = row(v, j, k),
+                     *Vkm = row(v, j, km), *Wj = row(w, j, k), *Wjm = row(w, j - 1, k);
+        for_each_periodic(nx, [&](int i, int im, int) {
+          uv[i] = 0.25 * (Ujm[i] + Uj[i]) * (Vj[im] + Vj[i]);
+          vw[i] = 0.25 * (Vkm[i] + Vj[i]) * (Wjm[i] + Wj[i]);
+        });
+      }
+      if (j < ny) {
+        const double *Uj = row(u, j, k), *Ukm = row(u, j, km), *Wj = row(w, j, k);
+        double* uw = out(UW, j, k);
+        for_each_periodic(nx, [&](int i, int im, int) {
+          uw[i] = 0.25 * (Ukm[i] + Uj[i]) * (Wj[im] + Wj[i]);
+        });
       }
     }
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < ny; ++j)
     for (int k = 0; k < nz; ++k) {
       const int kp = k == nz - 1 ? 0 : k + 1, km = k == 0 ? nz - 1 : k - 1;
-      for (int i = 0; i < nx; ++i) {
-        const int ip = i == nx - 1 ? 0 : i + 1, im = i == 0 ? nx - 1 : i - 1;
+      const double *Uj = row(u, j, k), *Wj = row(w, j, k), *Wkp = row(w, j, kp),
+                   *Wkm = row(w, j, km);
+      const double *uv = row(UV, j, k), *uvp = row(UV, j + 1, k), *uw = row(UW, j, k),
+                   *uwp = row(UW, j, kp), *vw = row(VW, j, k), *vwp = row(VW, j + 1, k),
+                   *vwkp = row(VW, j, kp);
+      double *Nu = out(N.u, j, k), *Nw = out(N.w, j, k);
+      for_each_periodic(nx, [&](int i, int im, int ip) {
         // u at (i dx, (j+½) dy, (k+½) dz)
-        {
-          const double a = 0.5 * (u(i, j, k) + u(ip, j, k)), b = 0.5 * (u(im, j, k) + u(i, j, k));
-          N.u(i, j, k) = (a * a - b * b) * ix + (UV(i, j + 1, k) - UV(i, j, k)) * iy +
-                         (UW(i, j, kp) - UW(i, j, k)) * iz;
-        }
+        const double a = 0.5 * (Uj[i] + Uj[ip]), b = 0.5 * (Uj[im] + Uj[i]);
+        Nu[i] = (a * a - b * b) * ix + (uvp[i] - uv[i]) * iy + (uwp[i] - uw[i]) * iz;
         // w at ((i+½) dx, (j+½) dy, k dz)
-        {
-          const double a = 0.5 * (w(i, j, k) + w(i, j, kp)), b = 0.5 * (w(i, j, km) + w(i, j, k));
-          N.w(i, j, k) = (UW(ip, j, k) - UW(i, j, k)) * ix + (VW(i, j + 1, k) - VW(i, j, k)) * iy +
-                         (a * a - b * b) * iz;
-        }
-        // v at ((i+½) dx, j dy, (k+½) dz), interior faces j = 1..ny−1
-        if (j > 0) {
-          const double a = 0.5 * (v(i, j, k) + v(i, j + 1, k)), b = 0.5 * (v(i, j - 1, k) + v(i, j, k));
-          N.v(i, j, k) = (UV(ip, j, k) - UV(i, j, k)) * ix + (a * a - b * b) * iy +
-                         (VW(i, j, kp) - VW(i, j, k)) * iz;
-        }
+        const double c = 0.5 * (Wj[i] + Wkp[i]), d = 0.5 * (Wkm[i] + Wj[i]);
+        Nw[i] = (uw[ip] - uw[i]) * ix + (vwp[i] - vw[i]) * iy + (c * c - d * d) * iz;
+      });
+      // v at ((i+½) dx, j dy, (k+½) dz), interior faces j = 1..ny−1
+      if (j > 0) {
+        const double *Vj = row(v, j, k), *Vjp = row(v, j + 1, k), *Vjm = row(v, j - 1, k);
+        double* Nv = out(N.v, j, k);
+        for_each_periodic(nx, [&](int i, int, int ip) {
+          const double a = 0.5 * (Vj[i] + Vjp[i]), b = 0.5 * (Vjm[i] + Vj[i]);
+          Nv[i] = (uv[ip] - uv[i]) * ix + (a * a - b * b) * iy + (vwkp[i] - vw[i]) * iz;
+        });
       }
     }
   for (int k = 0; k < nz; ++k)

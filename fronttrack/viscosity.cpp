@@ -36,8 +36,9 @@ void Viscosity::set_uniform(double mu) {
 void Viscosity::update_edges() {
   const Grid& g = centre.g;
   inverse_.resize(centre.data.size());
+#pragma omp parallel for schedule(static)
   for (std::size_t m = 0; m < inverse_.size(); ++m) inverse_[m] = 1.0 / centre.data[m];
-  auto c = [&](int i, int j, int k) { return inverse_[g.at(i, j, k)]; };
+  auto c = [&](int j, int k) { return &inverse_[g.at(0, j, k)]; };
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= g.ny; ++j) {
     // Cells below / above the edge plane j; at a wall the even (Neumann) ghost of μ.
@@ -45,11 +46,19 @@ void Viscosity::update_edges() {
     const int ja = reflect(j, g.ny, Loc::Centre, Bc::Neumann).from;
     for (int k = 0; k < g.nz; ++k) {
       const int km = prev(k, g.nz);
-      for (int i = 0; i < g.nx; ++i) {
-        const int im = prev(i, g.nx);
-        xy(i, j, k) = harmonic4(c(im, jb, k), c(i, jb, k), c(im, ja, k), c(i, ja, k));
-        yz(i, j, k) = harmonic4(c(i, jb, km), c(i, jb, k), c(i, ja, km), c(i, ja, k));
-        if (j < g.ny) xz(i, j, k) = harmonic4(c(im, j, km), c(i, j, km), c(im, j, k), c(i, j, k));
+      const double *b = c(jb, k), *bm = c(jb, km), *t = c(ja, k), *tm = c(ja, km);
+      double* exy = &xy.data[g.at(0, j, k)];
+      double* eyz = &yz.data[g.at(0, j, k)];
+      for_each_periodic(g.nx, [&](int i, int im, int) {
+        exy[i] = harmonic4(b[im], b[i], t[im], t[i]);
+        eyz[i] = harmonic4(bm[i], b[i], tm[i], t[i]);
+      });
+      if (j < g.ny) {
+        const double *cj = c(j, k), *cjm = c(j, km);
+        double* exz = &xz.data[g.at(0, j, k)];
+        for_each_periodic(g.nx, [&](int i, int im, int) {
+          exz[i] = harmonic4(cjm[im], cjm[i], cj[im], cj[i]);
+        });
       }
     }
   }
