@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "operators.hpp"
 
@@ -90,36 +91,50 @@ void FlowSolver::step(double dt, const Velocity& f) {
   have_history = true;
 }
 
-// rhs = a uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] + visc + f, component by component.
-void FlowSolver::assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f) {
+// rhs = a uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] + visc + f, component by component (no visc term
+// when visc is null).
+void FlowSolver::assemble_rhs(double a, double r, const Velocity* visc, const Velocity& f) {
   const double rho = props_.rho, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
   const Field* q[3] = {&u.u, &u.v, &u.w};
   const Field* N[3] = {&N_.u, &N_.v, &N_.w};
   const Field* Np[3] = {&N_prev.u, &N_prev.v, &N_prev.w};
-  const Field* V[3] = {&visc.u, &visc.v, &visc.w};
   const Field* F[3] = {&f.u, &f.v, &f.w};
   Field* R[3] = {&rhs_.u, &rhs_.v, &rhs_.w};
   for (int c = 0; c < 3; ++c) {
     const std::size_t n = q[c]->data.size();
+    const double *x = q[c]->data.data(), *nn = N[c]->data.data(), *np = Np[c]->data.data(),
+                 *fc = F[c]->data.data();
+    double* rc = R[c]->data.data();
+    if (visc) {
+      const Field* V[3] = {&visc->u, &visc->v, &visc->w};
+      const double* vc = V[c]->data.data();
 #pragma omp parallel for schedule(static)
-    for (std::size_t m = 0; m < n; ++m)
-      R[c]->data[m] = a * q[c]->data[m] - rho * (c1 * N[c]->data[m] + c0 * Np[c]->data[m]) +
-                      V[c]->data[m] + F[c]->data[m];
+      for (std::size_t m = 0; m < n; ++m)
+        rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m] + fc[m];
+    } else {
+#pragma omp parallel for schedule(static)
+      for (std::size_t m = 0; m < n; ++m) rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + fc[m];
+    }
   }
 }
 
 void FlowSolver::predict_uniform(double a, double r, const Velocity& f) {
-  // The explicit half of the viscous term uses the same discrete operator and wall values as
-  // the implicit solve: (μ/2)∇²uⁿ = −apply(0, −μ/2).
+  // Crank–Nicolson (a − b∇²)u* = (a + b∇²)uⁿ + R without the explicit Laplacian: φ = u* + uⁿ
+  // solves (a − b∇²)φ = 2a uⁿ + R with the wall values of u* + uⁿ (2U on the top wall for u),
+  // then u* = φ − uⁿ. The same discrete operator and wall values as the two halves.
   const double b = 0.5 * props_.mu, U = props_.U_top;
-  solve_u_.apply(0.0, -b, u.u, lap_.u, 0.0, U);
-  solve_v_.apply(0.0, -b, u.v, lap_.v);
-  solve_u_.apply(0.0, -b, u.w, lap_.w);
-  assemble_rhs(a, r, lap_, f);
+  assemble_rhs(2.0 * a, r, nullptr, f);
   add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
-  solve_u_.solve(a, b, rhs_.u, u.u, 0.0, U);
-  solve_v_.solve(a, b, rhs_.v, u.v);
-  solve_u_.solve(a, b, rhs_.w, u.w);
+  solve_u_.solve(a, b, rhs_.u, lap_.u, 0.0, 2.0 * U);
+  solve_v_.solve(a, b, rhs_.v, lap_.v);
+  solve_u_.solve(a, b, rhs_.w, lap_.w);
+  for (auto [phi, x] : {std::pair{&lap_.u, &u.u}, std::pair{&lap_.v, &u.v}, std::pair{&lap_.w, &u.w}}) {
+    const std::size_t n = x->data.size();
+    const double* pc = phi->data.data();
+    double* xc = x->data.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m) xc[m] = pc[m] - xc[m];
+  }
 }
 
 // Pressure predictor extrapolated in time, p̃ = pⁿ + r(pⁿ − pⁿ⁻¹), so that the increment φ is
@@ -141,7 +156,7 @@ void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
     stress_div_->apply(*mu_n_, u, lap_, U);
     for (Field* fl : {&lap_.u, &lap_.v, &lap_.w})
       for (double& x : fl->data) x *= 0.5;
-    assemble_rhs(a, r, lap_, f);
+    assemble_rhs(a, r, &lap_, f);
     add_top_wall_term(*mu_, U, 0.5, rhs_.u);
     pressure_extrapolation(r);
     add_gradient(p, -1.0, rhs_);
@@ -149,8 +164,9 @@ void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
     last_viscous_iterations = viscous_solve_->solve(a, 0.5, *mu_, rhs_, u, viscous_tol_);
     return;
   }
-  // SemiImplicit: rhs = a uⁿ − ρ AB2(N) + ½ V(μⁿ, uⁿ; U) + ½ V(μⁿ⁺¹, ũ; U) − ½ μ₀ ∇²ũ + f − ∇p̃,
-  // the wall value U entering V and ∇² alike (so it cancels at the fixed point ũ = u*).
+  // SemiImplicit: (a − ½μ₀∇²)u* = a uⁿ − ρ AB2(N) + ½ V(μⁿ, uⁿ; U) + ½ V(μⁿ⁺¹, ũ; U) − ½ μ₀ ∇²ũ
+  // + f − ∇p̃, solved for φ = u* − ũ, which has homogeneous walls and takes no explicit ∇²:
+  //   (a − ½μ₀∇²)φ = a(uⁿ − ũ) − ρ AB2(N) + ½ V(μⁿ, uⁿ; U) + ½ V(μⁿ⁺¹, ũ; U) + f − ∇p̃.
   const double b0 = 0.5 * std::max(mu_->bound, mu_->max);  // ½ μ₀
   if (!have_history) u_prev = u;
   const Field* un[3] = {&u.u, &u.v, &u.w};
@@ -169,23 +185,30 @@ void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
   }
   stress_div_->apply(*mu_n_, u, lap_, U);
   stress_div_->apply(*mu_, u_ext_, rhs_, U);
-  auto add = [](double s, const Field& x, double t, Field& y) {  // y = t y + s x
-    const std::size_t n = x.data.size();
+  // lap = ½ V(μⁿ, uⁿ) + ½ V(μⁿ⁺¹, ũ) − a ũ (assemble_rhs adds a uⁿ).
+  Field* L[3] = {&lap_.u, &lap_.v, &lap_.w};
+  const Field* S[3] = {&rhs_.u, &rhs_.v, &rhs_.w};
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t n = L[c]->data.size();
+    double* l = L[c]->data.data();
+    const double *sc = S[c]->data.data(), *xe = ue[c]->data.data();
 #pragma omp parallel for schedule(static)
-    for (std::size_t m = 0; m < n; ++m) y.data[m] = t * y.data[m] + s * x.data[m];
-  };
-  add(0.5, rhs_.u, 0.5, lap_.u), add(0.5, rhs_.v, 0.5, lap_.v), add(0.5, rhs_.w, 0.5, lap_.w);
-  // rhs = −½ μ₀ ∇²ũ (apply: a φ − b ∇²φ), added to lap.
-  solve_u_.apply(0.0, b0, u_ext_.u, rhs_.u, 0.0, U);
-  solve_v_.apply(0.0, b0, u_ext_.v, rhs_.v);
-  solve_u_.apply(0.0, b0, u_ext_.w, rhs_.w);
-  add(1.0, rhs_.u, 1.0, lap_.u), add(1.0, rhs_.v, 1.0, lap_.v), add(1.0, rhs_.w, 1.0, lap_.w);
-  assemble_rhs(a, r, lap_, f);
+    for (std::size_t m = 0; m < n; ++m) l[m] = 0.5 * l[m] + 0.5 * sc[m] - a * xe[m];
+  }
+  assemble_rhs(a, r, &lap_, f);
   pressure_extrapolation(r);
   add_gradient(p, -1.0, rhs_);
-  solve_u_.solve(a, b0, rhs_.u, u.u, 0.0, U);
+  solve_u_.solve(a, b0, rhs_.u, u.u);
   solve_v_.solve(a, b0, rhs_.v, u.v);
   solve_u_.solve(a, b0, rhs_.w, u.w);
+  Field* uo[3] = {&u.u, &u.v, &u.w};
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t n = uo[c]->data.size();
+    double* x = uo[c]->data.data();
+    const double* xe = ue[c]->data.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m) x[m] += xe[m];
+  }
   last_viscous_iterations = 1;
 }
 

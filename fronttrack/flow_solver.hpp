@@ -2,7 +2,8 @@
 // Incompressible Navier–Stokes on the MAC grid (constant ρ; uniform μ unless set), one step:
 //   1. predictor, Crank–Nicolson viscosity and Adams–Bashforth-2 advection:
 //        (ρ/Δt − (μ/2)∇²) u* = (ρ/Δt) uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] − ∇pⁿ + (μ/2)∇²uⁿ + f,
-//      r = Δtⁿ/Δtⁿ⁻¹, solved per component by FFT in x, z + tridiagonal in y (fft_solver.hpp);
+//      r = Δtⁿ/Δtⁿ⁻¹, solved per component by FFT in x, z + tridiagonal in y (fft_solver.hpp),
+//      as φ = u* + uⁿ (no explicit Laplacian; predict_uniform);
 //   2. projection: ∇²φ = (ρ/Δt)∇·u* (Neumann walls), u = u* − (Δt/ρ)∇φ;
 //   3. pressure update in rotational form: pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*.
 // Walls: u = w = 0 at y = 0; u = U, w = 0 at y = L_y; v = 0 on both.
@@ -85,7 +86,7 @@ class FlowSolver {
   Velocity u_ext_;  // ũ (SemiImplicit)
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;
-  void assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f);
+  void assemble_rhs(double a, double r, const Velocity* visc, const Velocity& f);
   void predict_uniform(double a, double r, const Velocity& f);
   void predict_variable(double a, double r, const Velocity& f);
   void pressure_extrapolation(double r);
