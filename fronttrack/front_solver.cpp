@@ -41,7 +41,10 @@ FrontSolver::FrontSolver(const Case& c)
     mu_n_ = std::make_unique<Viscosity>(g);
     mu_np1_ = std::make_unique<Viscosity>(g);
     update_viscosity(X, *mu_np1_);
-    flow_.set_viscosity(mu_n_.get(), mu_np1_.get(), c.fronttrack.viscous_tolerance);
+    const double lambda = particle_.viscosity_ratio();
+    const bool semi = std::max(lambda, 1.0 / lambda) <= kSemiImplicitMaxContrast;
+    flow_.set_viscosity(mu_n_.get(), mu_np1_.get(), c.fronttrack.viscous_tolerance,
+                        semi ? ViscousScheme::SemiImplicit : ViscousScheme::ConjugateGradient);
   }
 }
 

@@ -70,4 +70,11 @@ class FrontSolver {
 // λ < 1 the limit is scaled by Particle::damping_factor, (1 + λ)/2.
 inline constexpr double kMembraneStability = 2.0;
 
+// Largest viscosity contrast max(λ, 1/λ) stepped by the semi-implicit viscous scheme
+// (flow_solver.hpp); beyond it the conjugate-gradient scheme. The semi-implicit step damps the
+// stiff modes of the less viscous fluid only by |z| = √(1 − 1/contrast) per step and its lag
+// error grows with the contrast; it is verified up to λ = 5 (FrontBemDropLambda) and the paper
+// needs λ ≤ 10. The bound is a choice, not a measured limit.
+inline constexpr double kSemiImplicitMaxContrast = 100.0;
+
 }  // namespace caps::ft
