@@ -15,3 +15,5 @@ target_link_libraries(caps_summary PRIVATE caps_common)
 
 add_executable(caps_box_correction tools/caps_box_correction_main.cpp)
 target_link_libraries(caps_box_correction PRIVATE caps_common)
+add_executable(caps_box_strain tools/caps_box_strain_main.cpp)
+target_link_libraries(caps_box_strain PRIVATE caps_common)

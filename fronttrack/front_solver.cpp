@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "diagnostics/sample.hpp"
+#include "mesh/geometry.hpp"
 #include "operators.hpp"
 #include "spread_interp.hpp"
 #include "step_timers.hpp"
@@ -14,6 +15,13 @@ Grid grid_of(const Case& c) {
   const auto& d = c.fronttrack.domain;
   const auto& n = c.fronttrack.cells;
   return Grid{n[0], n[1], n[2], d[0], d[1], d[2]};
+}
+
+Kernel kernel_of(const std::string& name) {
+  if (name == "cosine4") return Kernel::Cosine4;
+  if (name == "roma3") return Kernel::Roma3;
+  if (name == "bao6") return Kernel::Bao6;
+  return Kernel::Peskin4;
 }
 
 FluidProperties fluid_of(const Case& c) {
@@ -31,7 +39,9 @@ FrontSolver::FrontSolver(const Case& c)
       particle_(case_),
       flow_(grid_of(c), fluid_of(c)),
       f_(grid_of(c)),
-      kernel_(c.fronttrack.kernel == "peskin4" ? Kernel::Peskin4 : Kernel::Cosine4) {
+      kernel_(kernel_of(c.fronttrack.kernel)) {
+  const Grid& g0 = flow_.grid();
+  retraction_ = c.fronttrack.retraction * std::min({g0.dx(), g0.dy(), g0.dz()});
   X = particle_.mesh().x;
   flow_.set_couette();
   if (particle_.variable_viscosity()) {
@@ -51,6 +61,19 @@ void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
   mu.set_from_indicator(*I_, flow_.properties().mu, particle_.viscosity_ratio());
 }
 
+Points FrontSolver::transfer_points(const Points& Xs) const {
+  if (retraction_ == 0.0) return Xs;
+  Points Y = node_normals(particle_.mesh(), Xs);
+  for (std::size_t n = 0; n < Xs.size(); ++n) Y[n] = Xs[n] - retraction_ * Y[n];
+  return Y;
+}
+
+const Points& FrontSolver::at_transfer(const Points& Xs) {
+  if (retraction_ == 0.0) return Xs;
+  Xt_ = transfer_points(Xs);
+  return Xt_;
+}
+
 void FrontSolver::step(double dt) {
   const Grid& g = flow_.grid();
   StepTimers& tm = flow_.timers;
@@ -58,7 +81,7 @@ void FrontSolver::step(double dt) {
   Points U0, Uh, U1, F, Xh(X.size());
   {
     Stopwatch sw(tm.spread_interp);
-    stencils_.assign(g, X, kernel_);
+    stencils_.assign(g, at_transfer(X), kernel_);
     interpolate(stencils_, flow_.u, U0, U);
   }
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
@@ -69,7 +92,7 @@ void FrontSolver::step(double dt) {
   {
     Stopwatch sw(tm.spread_interp);
     for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
-    stencils_.assign(g, Xh, kernel_);
+    stencils_.assign(g, at_transfer(Xh), kernel_);
     spread(stencils_, F, f_);
     interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions
   }
@@ -104,7 +127,8 @@ void FrontSolver::step(double dt) {
 
 void FrontSolver::sample_state(Points& F, Points& U) const {
   particle_.force().forces(X, F);
-  interpolate(DeltaStencils(flow_.grid(), X, kernel_), flow_.u, U, flow_.properties().U_top);
+  interpolate(DeltaStencils(flow_.grid(), transfer_points(X), kernel_), flow_.u, U,
+              flow_.properties().U_top);
 }
 
 double FrontSolver::automatic_dt() const {

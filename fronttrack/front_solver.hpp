@@ -20,6 +20,8 @@
 namespace caps::ft {
 
 Grid grid_of(const Case& c);
+// fronttrack.kernel by name ("peskin4", "cosine4", "roma3", "bao6").
+Kernel kernel_of(const std::string& name);
 FluidProperties fluid_of(const Case& c);
 // c with an unset particle.x0, z0 (io/case_file.hpp, kCentre) at the box centre L_x/2, L_z/2,
 // away from the periodic seam; FrontSolver starts every front there.
@@ -32,6 +34,11 @@ class FrontSolver {
   // Forces and interpolated velocities at the current X (for diagnostics).
   void sample_state(Points& F, Points& U) const;
   double automatic_dt() const;
+  // Where the force is spread and the velocity interpolated: X − rΔ n (outward node normals n,
+  // r = fronttrack.retraction, Δ the smallest spacing); the nodes themselves stay at X. With
+  // r > 0 the stresslet the fluid feels is Σ F ⊗ (X − rΔ n − x_c): the diagnostics report it.
+  Points transfer_points(const Points& Xs) const;
+  double retraction_length() const { return retraction_; }
   // Held (quasi-steady) mode: the front moves with the interpolated velocity minus the
   // centroid's wall-normal velocity, as the boundary-element solver's held mode, so the
   // centroid stays at its height while the shape and the flow evolve.
@@ -56,6 +63,9 @@ class FrontSolver {
   Velocity f_;  // body force buffer
   DeltaStencils stencils_;  // reused each step (no re-allocation)
   Kernel kernel_;           // fronttrack.kernel
+  double retraction_ = 0;   // rΔ
+  Points Xt_;               // transfer points of the current stencils (r > 0)
+  const Points& at_transfer(const Points& Xs);  // Xs itself when r = 0
   std::unique_ptr<IndicatorFunction> indicator_;
   std::unique_ptr<Field> I_;
   std::unique_ptr<Viscosity> mu_n_, mu_np1_;

@@ -28,18 +28,24 @@ void check_geometry(const Case& c, const std::string& source) {
   const Grid g = grid_of(c);
   const double a = c.particle.radius, h0 = c.particle.h0;
   auto fail = [&](const std::string& what) { throw CaseError(source + ": " + what); };
-  // The kernel spreads 2Δ to each side: the supports of the particle and of its periodic image
-  // must not overlap, L ≥ 2a + 4Δ.
+  // The kernel spreads W/2 cells to each side (W = 3, 4, 6 points): the supports of the
+  // particle and of its periodic image must not overlap, L ≥ 2a + WΔ.
   const char* axis[] = {"x", "y", "z"};
   const double L[] = {g.Lx, g.Ly, g.Lz}, D[] = {g.dx(), g.dy(), g.dz()};
+  const int W = support(kernel_of(c.fronttrack.kernel));
   for (int i : {0, 2}) {
-    if (L[i] >= 2 * a + 4 * D[i]) continue;
+    if (L[i] >= 2 * a + W * D[i]) continue;
     char buf[320];
     std::snprintf(buf, sizeof buf, "particle.radius, fronttrack.domain: the particle (diameter "
                   "%.4g) overlaps its periodic image within the kernel's reach: L_%s = %.4g must "
-                  "be >= 2 radius + 4 cells = %.4g", 2 * a, axis[i], L[i], 2 * a + 4 * D[i]);
+                  "be >= 2 radius + %d cells = %.4g", 2 * a, axis[i], L[i], W, 2 * a + W * D[i]);
     fail(buf);
   }
+  // The transfer points X − rΔ n must stay well outside the centre (and keep their order).
+  const double rD = c.fronttrack.retraction * std::min({D[0], D[1], D[2]});
+  if (rD > 0.25 * a)
+    fail(fmt("fronttrack.retraction: r = %.3g cells is %.4g, more than a quarter of "
+             "particle.radius (%.4g)", c.fronttrack.retraction, rD, a));
   const double band = kWallGapCells * g.dy();
   if (h0 - a < band)
     fail(fmt("particle.h0, particle.radius: the lowest node, h0 - radius = %.4g, is within "
@@ -95,7 +101,7 @@ void StepGuard::after_step(const FrontSolver& s, const Points& X_before) const {
   }
   if (!(worst <= kMaxCellsPerStep))
     throw SolverError(fmt("t = %.4g: a front node (%.0f) moved %.3g cells in one step (bound %.0f; "
-                          "the kernel reaches 2); reduce fronttrack.dt or safety",
+                          "the kernel reaches 1.5 to 3 cells); reduce fronttrack.dt or safety",
                           s.t, static_cast<double>(node), worst, kMaxCellsPerStep));
 }
 

@@ -7,6 +7,7 @@
 
 #include "checkpoint.hpp"
 #include "diagnostics/sample.hpp"
+#include "diagnostics/stresslet.hpp"
 #include "diagnostics/sample_times.hpp"
 #include "diagnostics/tank_treading.hpp"
 #include "front_solver.hpp"
@@ -104,6 +105,8 @@ int run(const Case& c, const RunOptions& o) {
       }
       DiagnosticsSample d = make_sample(s.t, s.mesh(), s.X, F, U, s.particle().viscosity_ratio(),
                                         c.flow.shear_rate);
+      if (s.retraction_length() > 0)  // the stresslet of the force where the fluid receives it
+        d.S_mem = stresslet_membrane(s.transfer_points(s.X), F, Vec3(d.xc, d.yc, d.zc));
       d.extras["dt"] = dt;
       d.extras["max_divergence"] = max_abs_divergence(s.flow().u);
       if (variable) d.extras["viscous_iterations"] = s.flow().last_viscous_iterations;

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "diagnostics/sample.hpp"
+#include "diagnostics/stresslet.hpp"
 #include "diagnostics/sample_times.hpp"
 #include "mesh/geometry.hpp"
 #include "diagnostics/steadiness.hpp"
@@ -56,6 +57,8 @@ bool one_height(const Case& base, double h, const std::filesystem::path& dir, bo
       }
       DiagnosticsSample d = make_sample(s.t, s.mesh(), s.X, F, U, s.particle().viscosity_ratio(),
                                         c.flow.shear_rate);
+      if (s.retraction_length() > 0)  // the stresslet of the force where the fluid receives it
+        d.S_mem = stresslet_membrane(s.transfer_points(s.X), F, Vec3(d.xc, d.yc, d.zc));
       d.extras["dt"] = dt;
       d.extras["max_divergence"] = max_abs_divergence(s.flow().u);
       out.append(d);

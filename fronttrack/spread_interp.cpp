@@ -5,12 +5,16 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "walls.hpp"
 
 namespace caps::ft {
 
 namespace {
+
+// WallMode::Mirror: nodes must stay this many Δy from a wall (guards.hpp, kWallGapCells).
+constexpr double kMirrorGapCells = 0.25;
 
 // Stencil index per direction: 0 for face positions, 1 for cell centres.
 struct Offsets {
@@ -41,6 +45,7 @@ void check_count(const DeltaStencils& s, std::size_t count, const char* what) {
 // Face and centre stencils of a periodic direction, indices wrapped into [0, nper).
 void periodic_pair(double xi, int nper, Kernel k, DeltaStencils::Periodic& face,
                    DeltaStencils::Periodic& centre) {
+  const int W = support(k);
   // Reduce to one period first so that the integer index cannot overflow after long drifts;
   // every index is then within one period of the range and a compare wraps it.
   xi -= nper * std::floor(xi / nper);
@@ -48,8 +53,8 @@ void periodic_pair(double xi, int nper, Kernel k, DeltaStencils::Periodic& face,
   DeltaStencils::Periodic* out[2] = {&face, &centre};
   for (int o = 0; o < 2; ++o) {
     out[o]->w = st[o].w;
-    for (int m = 0; m < 4; ++m) {
-      int i = st[o].i0 + m;
+    for (int m = 0; m < kMaxSupport; ++m) {
+      int i = st[o].i0 + std::min(m, W - 1);  // unused slots (weight 0) repeat the last index
       i += i < 0 ? nper : 0;
       i -= i >= nper ? nper : 0;
       out[o]->idx[m] = i;
@@ -59,8 +64,8 @@ void periodic_pair(double xi, int nper, Kernel k, DeltaStencils::Periodic& face,
 
 // Adds every node's contribution q(n) δ_h to plane j of a field at offsets o. Only this call
 // writes plane j, and it visits the nodes in a fixed order: the result is independent of how
-// planes are shared among threads.
-template <class Q>
+// planes are shared among threads. W: the kernel's support (points per direction).
+template <int W, class Q>
 void spread_plane(const DeltaStencils& s, Offsets o, Q q, std::vector<double>& field, int j) {
   const auto& ys = s.y[o.y];
   const auto& xs = s.x[o.x];
@@ -70,57 +75,72 @@ void spread_plane(const DeltaStencils& s, Offsets o, Q q, std::vector<double>& f
   const std::size_t nx = s.g.nx;
   double* plane = field.data() + s.g.plane() * j;
   const double inv_dv = 1.0 / (s.g.dx() * s.g.dy() * s.g.dz());
-  const int b_end = std::min(j, s.jhi[o.y] - 3);
-  for (int b = std::max(j - 3, s.jlo[o.y]); b <= b_end; ++b) {
+  const int b_end = std::min(j, s.jhi[o.y] - (W - 1));
+  for (int b = std::max(j - (W - 1), s.jlo[o.y]); b <= b_end; ++b) {
     for (int p = start[b]; p < start[b + 1]; ++p) {
       const int n = order[p];
       const double a = q(n) * ys[n].w[j - b] * inv_dv;
       const auto& X = xs[n];
       const auto& Z = zs[n];
-      if (X.idx[3] == X.idx[0] + 3) {  // x stencil not split by the seam: one 4-wide update
-        const std::array<double, 4> wx = X.w;  // local copy: the stores cannot alias it
-        for (int c = 0; c < 4; ++c) {
+      if (X.idx[W - 1] == X.idx[0] + W - 1) {  // x stencil not split by the seam: one W-wide update
+        std::array<double, W> wx;  // local copy: the stores cannot alias it
+        std::copy_n(X.w.begin(), W, wx.begin());
+        for (int c = 0; c < W; ++c) {
           double* row = plane + Z.idx[c] * nx + X.idx[0];
           const double az = a * Z.w[c];
 #pragma omp simd
-          for (int l = 0; l < 4; ++l) row[l] += az * wx[l];
+          for (int l = 0; l < W; ++l) row[l] += az * wx[l];
         }
       } else {
-        for (int c = 0; c < 4; ++c) {
+        for (int c = 0; c < W; ++c) {
           double* row = plane + Z.idx[c] * nx;
           const double az = a * Z.w[c];
-          for (int l = 0; l < 4; ++l) row[X.idx[l]] += az * X.w[l];
+          for (int l = 0; l < W; ++l) row[X.idx[l]] += az * X.w[l];
         }
       }
     }
   }
 }
 
-// Σ over the 64 points of f × weights (no 1/dV: interpolation carries the factor dx dy dz).
+// Σ over the W³ points of f × weights (no 1/dV: interpolation carries the factor dx dy dz).
+template <int W>
 double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>& field, int n) {
   const Stencil1D& Y = s.y[o.y][n];
   const auto& X = s.x[o.x][n];
   const auto& Z = s.z[o.z][n];
   const std::size_t nx = s.g.nx;
-  // Accumulate the 16 rows of four x values first (one 4-wide update per row when the x stencil
+  // Accumulate the W² rows of W x values first (one W-wide update per row when the x stencil
   // is not split by the seam), then weight by the x kernel.
-  std::array<double, 4> acc{0.0, 0.0, 0.0, 0.0};
-  const bool contiguous = X.idx[3] == X.idx[0] + 3;
-  for (int m = 0; m < 4; ++m) {
+  std::array<double, W> acc{};
+  const bool contiguous = X.idx[W - 1] == X.idx[0] + W - 1;
+  for (int m = 0; m < W; ++m) {
     const double* plane = field.data() + s.g.plane() * (Y.i0 + m);
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < W; ++c) {
       const double* row = plane + Z.idx[c] * nx;
       const double wyz = Y.w[m] * Z.w[c];
       if (contiguous) {
         row += X.idx[0];
 #pragma omp simd
-        for (int l = 0; l < 4; ++l) acc[l] += wyz * row[l];
+        for (int l = 0; l < W; ++l) acc[l] += wyz * row[l];
       } else {
-        for (int l = 0; l < 4; ++l) acc[l] += wyz * row[X.idx[l]];
+        for (int l = 0; l < W; ++l) acc[l] += wyz * row[X.idx[l]];
       }
     }
   }
-  return acc[0] * X.w[0] + acc[1] * X.w[1] + acc[2] * X.w[2] + acc[3] * X.w[3];
+  double sum = acc[0] * X.w[0];
+  for (int l = 1; l < W; ++l) sum += acc[l] * X.w[l];
+  return sum;
+}
+
+// Calls f(std::integral_constant<int, W>{}) with W = the stencils' kernel support, so that the
+// loops of spread_plane and interp_node have compile-time bounds.
+template <class F>
+decltype(auto) with_support(const DeltaStencils& s, F&& f) {
+  switch (support(s.kernel)) {
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    default: return f(std::integral_constant<int, 4>{});
+  }
 }
 
 // Folds a y stencil at the walls by the ghost rule of walls.hpp, seen from the other side: a
@@ -128,14 +148,14 @@ double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>&
 // point, and weight · w · g is a constant (nonzero only for a cell-centred Dirichlet field:
 // the odd reflection of the no-slip ghosts; Neumann is the even one). Cell-centred points mirror
 // j ↔ −1 − j and j ↔ 2ny − 1 − j; face points mirror j ↔ −j and j ↔ 2ny − j, and the wall faces
-// themselves (sign 0: v = 0) are dropped. The folded stencil still spans at most four
+// themselves (sign 0: v = 0) are dropped. The folded stencil still spans at most W = support
 // consecutive points. Returns Σ weight · w from beyond the top wall (the coefficient of g_top).
-double fold_at_walls(Stencil1D& st, int ny, Loc loc, Bc bc) {
-  std::array<double, 8> w{};  // points st.i0 − 2 .. st.i0 + 5 after folding
+double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
+  std::array<double, kMaxSupport + 4> w{};  // points st.i0 − 2 .. st.i0 + W + 1 after folding
   const int base = st.i0 - 2;
   double top = 0.0;
   int lo = 1 << 30, hi = -(1 << 30);
-  for (int m = 0; m < 4; ++m) {
+  for (int m = 0; m < W; ++m) {
     if (st.w[m] == 0.0) continue;
     const Ghost r = reflect(st.i0 + m, ny, loc, bc);
     if (r.sign == 0.0) continue;
@@ -146,8 +166,8 @@ double fold_at_walls(Stencil1D& st, int ny, Loc loc, Bc bc) {
     hi = std::max(hi, j);
   }
   if (lo > hi) return top;  // every weight fell on a wall face
-  const int i0 = std::min(lo, std::max(loc == Loc::YFace ? 1 : 0, hi - 3));
-  Stencil1D out{i0, {0, 0, 0, 0}};
+  const int i0 = std::min(lo, std::max(loc == Loc::YFace ? 1 : 0, hi - (W - 1)));
+  Stencil1D out{i0, {}};
   for (int j = lo; j <= hi; ++j) out.w[j - i0] = w[j - base];
   st = out;
   return top;
@@ -161,12 +181,14 @@ DeltaStencils::DeltaStencils(const Grid& grid, const Points& X, Kernel k, WallMo
 
 void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode m) {
   const int count = static_cast<int>(X.size());
+  const int W = support(k);
   const double dx = grid.dx(), dy = grid.dy(), dz = grid.dz();
   // Checked serially, before anything changes, so that the message names the first offending node.
   for (int i = 0; i < count; ++i) {
     if (!X[i].allFinite())
       throw std::runtime_error("front node " + std::to_string(i) + " has a non-finite position");
-    const double eta = X[i].y() / dy, gap = m == WallMode::Keep2Cells ? 2.0 : 0.25;
+    const double eta = X[i].y() / dy;
+    const double gap = m == WallMode::Keep2Cells ? 0.5 * support(k) : kMirrorGapCells;
     if (!(eta >= gap && eta <= grid.ny - gap)) {
       std::ostringstream msg;
       msg << "front node at y = " << X[i].y() << " is within " << gap
@@ -190,16 +212,21 @@ void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode
     periodic_pair(X[i].z() / dz, g.nz, k, z[0][i], z[1][i]);
     auto sy = stencil_pair(X[i].y() / dy, k);
     if (m == WallMode::Mirror) {  // the no-slip velocity
-      fold_at_walls(sy[0], g.ny, Loc::YFace, Bc::Dirichlet);
-      top_ghost[i] = fold_at_walls(sy[1], g.ny, Loc::Centre, Bc::Dirichlet);
+      fold_at_walls(sy[0], W, g.ny, Loc::YFace, Bc::Dirichlet);
+      top_ghost[i] = fold_at_walls(sy[1], W, g.ny, Loc::Centre, Bc::Dirichlet);
     } else if (m == WallMode::NeumannGradient) {  // ∇ of a scalar with Neumann walls
-      fold_at_walls(sy[0], g.ny, Loc::YFace, Bc::Dirichlet);
-      fold_at_walls(sy[1], g.ny, Loc::Centre, Bc::Neumann);
+      fold_at_walls(sy[0], W, g.ny, Loc::YFace, Bc::Dirichlet);
+      fold_at_walls(sy[1], W, g.ny, Loc::Centre, Bc::Neumann);
     }
-    // A y-face node exactly 2 dy below the top wall would reach the wall face j = ny with
-    // weight φ(2) = 0: shift the stencil down one point so the wall face is never touched.
-    if (sy[0].i0 + 3 > g.ny - 1) sy[0] = {sy[0].i0 - 1, {0.0, sy[0].w[0], sy[0].w[1], sy[0].w[2]}};
-    if (sy[1].i0 + 3 > g.ny - 1) sy[1] = {sy[1].i0 - 1, {0.0, sy[1].w[0], sy[1].w[1], sy[1].w[2]}};
+    // A node exactly W/2 dy below the top wall would reach plane j = ny (the wall face, or
+    // beyond the cell-centred field) with weight φ(W/2) = 0: shift the stencil down one point
+    // so that it is never touched.
+    for (auto& st : sy)
+      if (st.i0 + W - 1 > g.ny - 1) {
+        std::copy_backward(st.w.begin(), st.w.begin() + W - 1, st.w.begin() + W);
+        st.w[0] = 0.0;
+        --st.i0;
+      }
     y[0][i] = sy[0];
     y[1][i] = sy[1];
   }
@@ -213,7 +240,7 @@ void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode
       const int b = y[o][i].i0;
       ++st[b + 1];
       jlo[o] = std::min(jlo[o], b);
-      jhi[o] = std::max(jhi[o], b + 3);
+      jhi[o] = std::max(jhi[o], b + W - 1);
     }
     for (int b = 0; b <= g.ny; ++b) st[b + 1] += st[b];
     order[o].resize(n);
@@ -232,15 +259,17 @@ void spread(const DeltaStencils& s, const Points& F, Velocity& f) {
   const int lo = std::min(s.jlo[0], s.jlo[1]), hi = std::max(s.jhi[0], s.jhi[1]);
   // One iteration owns plane j of all three components (u, w: cell-centred y stencil [1];
   // v: y-face stencil [0]).
+  with_support(s, [&](auto W) {
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int j = lo; j <= hi; ++j) {
-    if (j >= s.jlo[1] && j <= s.jhi[1]) {
-      spread_plane(s, ou, [&F](int i) { return F[i].x(); }, f.u.data, j);
-      spread_plane(s, ow, [&F](int i) { return F[i].z(); }, f.w.data, j);
+    for (int j = lo; j <= hi; ++j) {
+      if (j >= s.jlo[1] && j <= s.jhi[1]) {
+        spread_plane<W>(s, ou, [&F](int i) { return F[i].x(); }, f.u.data, j);
+        spread_plane<W>(s, ow, [&F](int i) { return F[i].z(); }, f.w.data, j);
+      }
+      if (j >= s.jlo[0] && j <= s.jhi[0])
+        spread_plane<W>(s, ov, [&F](int i) { return F[i].y(); }, f.v.data, j);
     }
-    if (j >= s.jlo[0] && j <= s.jhi[0])
-      spread_plane(s, ov, [&F](int i) { return F[i].y(); }, f.v.data, j);
-  }
+  });
 }
 
 namespace {
@@ -248,8 +277,10 @@ namespace {
 template <class Q>
 void spread_one(const DeltaStencils& s, Q q, Field& f, Loc loc) {
   const Offsets o = offsets(loc);
+  with_support(s, [&](auto W) {
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int j = s.jlo[o.y]; j <= s.jhi[o.y]; ++j) spread_plane(s, o, q, f.data, j);
+    for (int j = s.jlo[o.y]; j <= s.jhi[o.y]; ++j) spread_plane<W>(s, o, q, f.data, j);
+  });
 }
 
 }  // namespace
@@ -273,18 +304,22 @@ void interpolate(const DeltaStencils& s, const Velocity& u, Points& U, double u_
   check_field(s, u.w, Loc::ZFace, "interpolate (w)");
   const Offsets ou = offsets(Loc::XFace), ov = offsets(Loc::YFace), ow = offsets(Loc::ZFace);
   U.resize(s.n);
+  with_support(s, [&](auto W) {
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < s.n; ++i)
-    U[i] = Vec3(interp_node(s, ou, u.u.data, i) + u_top * s.top_ghost[i],
-                interp_node(s, ov, u.v.data, i), interp_node(s, ow, u.w.data, i));
+    for (int i = 0; i < s.n; ++i)
+      U[i] = Vec3(interp_node<W>(s, ou, u.u.data, i) + u_top * s.top_ghost[i],
+                  interp_node<W>(s, ov, u.v.data, i), interp_node<W>(s, ow, u.w.data, i));
+  });
 }
 
 void interpolate_scalar(const DeltaStencils& s, const Field& f, std::vector<double>& q, Loc loc) {
   check_field(s, f, loc, "interpolate_scalar");
   const Offsets o = offsets(loc);
   q.resize(s.n);
+  with_support(s, [&](auto W) {
 #pragma omp parallel for schedule(static)
-  for (int i = 0; i < s.n; ++i) q[i] = interp_node(s, o, f.data, i);
+    for (int i = 0; i < s.n; ++i) q[i] = interp_node<W>(s, o, f.data, i);
+  });
 }
 
 void spread(const Grid& g, const Points& X, const Points& F, Velocity& f, Kernel k) {

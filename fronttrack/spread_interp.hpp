@@ -1,18 +1,18 @@
 #pragma once
-// Transfer between the front (membrane nodes X_n) and the MAC grid with the 4-point delta kernel
-// δ_h (delta_kernel.hpp):
+// Transfer between the front (membrane nodes X_n) and the MAC grid with a delta kernel δ_h of
+// support W = 3, 4 or 6 points per direction (delta_kernel.hpp):
 //   spread:       f(face) += Σ_n F_n δ_h(x_face − X_n)                (force → force per volume)
 //   interpolate:  U_n = Σ_faces u(face) δ_h(x_face − X_n) dx dy dz
 // The two are adjoint: Σ_faces spread(F)·u dV = Σ_n F_n·interpolate(u)(X_n).
 // Each quantity uses the stencil of its own location (grid.hpp). x and z are periodic.
-// Walls (WallMode::Mirror, the default): within two cells of a wall the kernel's support is
+// Walls (WallMode::Mirror, the default): within W/2 cells of a wall the kernel's support is
 // folded back by the reflection that the no-slip ghost cells use, the ghost rule of walls.hpp
 // (u_{−1−m} = 2u_wall − u_m for cell-centred u, w; v_{−m} = −v_m about the wall face, whose own
 // v = 0 is never touched).
 // Interpolation then sees the velocity field the Navier–Stokes solver itself extends into the
 // wall (with u_wall = U at the top), and spreading, the adjoint, returns the folded part of a
 // force with the opposite sign. Nodes must stay above 0.25 dy from a wall. WallMode::Keep2Cells
-// refuses nodes closer than 2 dy instead. WallMode::NeumannGradient folds the vector of a
+// refuses nodes closer than W/2 dy instead (the kernel's reach: nothing to fold). WallMode::NeumannGradient folds the vector of a
 // gradient ∇I of a scalar with ∂I/∂y = 0 at the walls (the indicator function, indicator.hpp):
 // even reflection for the cell-centred x and z components (the Neumann rule), odd for the y-face
 // component.
@@ -32,12 +32,13 @@ enum class WallMode { Mirror, Keep2Cells, NeumannGradient };
 
 // Kernel weights of a set of nodes, computed once and reusable for several transfers at the same
 // positions (e.g. the indicator and the force at one time level). Keep one object and assign()
-// new positions each step: its storage (≈ 270 bytes a node) is then reused, not re-allocated.
+// new positions each step: its storage (≈ 420 bytes a node) is then reused, not re-allocated.
 struct DeltaStencils {
-  // Periodic direction: wrapped indices of the four points and their weights.
+  // Periodic direction: wrapped indices of the support(kernel) points and their weights
+  // (slots beyond the support: weight 0).
   struct Periodic {
-    std::array<int, 4> idx;
-    std::array<double, 4> w;
+    std::array<int, kMaxSupport> idx;
+    std::array<double, kMaxSupport> w;
   };
   Grid g{};
   Kernel kernel = Kernel::Cosine4;

@@ -57,7 +57,11 @@ struct FrontTrackParams {
   // Delta kernel: "peskin4" | "cosine4" (the seed's). Held points at h + kΔy/4 (NH, ε = 0.1,
   // Δ = a/6.4): V_lat·h² scatters by 9% over one cell with cosine4 and is smooth with peskin4
   // (validation/ft/grid_phase.sh).
-  std::string kernel = "peskin4";
+  std::string kernel = "peskin4";  // also "roma3" (3-point), "bao6" (6-point)
+  // Spreading and interpolation at X − rΔ n (n the outward node normal, Δ the smallest
+  // spacing) instead of at the nodes X: the fluid then sees a capsule of radius about
+  // a + (c − r)Δ instead of a + cΔ (validation/ft/retraction_calibration.sh measures c per kernel).
+  double retraction = 0.0;  // r, in cells, >= 0
 };
 
 struct BemParams {

@@ -19,7 +19,9 @@ namespace {
 // Unequal spacings (dx = 0.2, dy = 0.25, dz = 0.15) so that a mix-up of directions shows.
 const Grid kGrid{16, 12, 8, 3.2, 3.0, 1.2};
 
-constexpr Kernel kKernels[] = {Kernel::Cosine4, Kernel::Peskin4};
+constexpr Kernel kKernels[] = {Kernel::Cosine4, Kernel::Peskin4, Kernel::Roma3, Kernel::Bao6};
+// The kernels with a zero first moment (linear fields and torques exact).
+constexpr Kernel kMomentKernels[] = {Kernel::Peskin4, Kernel::Roma3, Kernel::Bao6};
 
 // Position of point (i, j, k) of a field at loc.
 Vec3 position(const Grid& g, Loc loc, int i, int j, int k) {
@@ -34,11 +36,12 @@ constexpr Loc kFaceLoc[] = {Loc::XFace, Loc::YFace, Loc::ZFace};
 // Nodes anywhere the wall guard allows; x and z also outside the box, to exercise the wrap.
 // interior = true keeps every stencil clear of the periodic seam (for fields linear in x, z).
 Points random_nodes(const Grid& g, int n, std::mt19937& rng, bool interior = false) {
-  std::uniform_real_distribution<double> ux(interior ? 3 * g.dx() : -g.Lx,
-                                            interior ? g.Lx - 3 * g.dx() : 2 * g.Lx);
-  std::uniform_real_distribution<double> uy(2 * g.dy(), g.Ly - 2 * g.dy());
-  std::uniform_real_distribution<double> uz(interior ? 3 * g.dz() : -g.Lz,
-                                            interior ? g.Lz - 3 * g.dz() : 2 * g.Lz);
+  // 3 cells from the walls: the 6-point kernel's reach, so no stencil is folded.
+  std::uniform_real_distribution<double> ux(interior ? 3.5 * g.dx() : -g.Lx,
+                                            interior ? g.Lx - 3.5 * g.dx() : 2 * g.Lx);
+  std::uniform_real_distribution<double> uy(3 * g.dy(), g.Ly - 3 * g.dy());
+  std::uniform_real_distribution<double> uz(interior ? 3.5 * g.dz() : -g.Lz,
+                                            interior ? g.Lz - 3.5 * g.dz() : 2 * g.Lz);
   Points X(n);
   for (auto& p : X) p = Vec3(ux(rng), uy(rng), uz(rng));
   return X;
@@ -81,7 +84,7 @@ double first_moment(double u, Kernel k) {
 }  // namespace
 
 TEST(DeltaKernel, WeightsMatchKernelAndSumToOne) {
-  for (Kernel k : kKernels) {
+  for (Kernel k : {Kernel::Cosine4, Kernel::Peskin4}) {
     for (int t = 0; t <= 1000; ++t) {
       const double u = t / 1000.0 * 0.999999;
       const auto w = weights4(u, k);
@@ -128,7 +131,8 @@ TEST(DeltaKernel, StencilPairMatchesSeparateStencils) {
       for (int o = 0; o < 2; ++o) {
         const Stencil1D one = stencil1d(xi - 0.5 * o, k);
         ASSERT_EQ(pair[o].i0, one.i0) << "xi = " << xi;
-        for (int m = 0; m < 4; ++m) EXPECT_NEAR(pair[o].w[m], one.w[m], 1e-15) << "xi = " << xi;
+        for (int m = 0; m < kMaxSupport; ++m)
+          EXPECT_NEAR(pair[o].w[m], one.w[m], 1e-15) << "xi = " << xi;
       }
     }
 }
@@ -178,7 +182,7 @@ TEST(Spread, SingleNodeMatchesTensorKernelOnEachStaggering) {
             EXPECT_NEAR(fc(i, j, kk), want, 1e-13) << "component " << c;
             nonzero += fc(i, j, kk) != 0.0;
           }
-      EXPECT_EQ(nonzero, 64) << "component " << c;
+      EXPECT_EQ(nonzero, support(k) * support(k) * support(k)) << "component " << c;
     }
   }
 }
@@ -242,7 +246,8 @@ TEST(Spread, IsAdjointToInterpolation) {
 
 TEST(Spread, InterpolationOfLinearField) {
   // u_c = a_c + b_c·x on each component's own faces, nodes clear of the periodic seam.
-  // Exact with Peskin4; with Cosine4 the error is bounded by the first moment (≤ 0.0212 cells).
+  // Exact with a zero first moment (Peskin4, Roma3, Bao6); with Cosine4 the error is bounded by
+  // the first moment (≤ 0.0212 cells).
   std::mt19937 rng(4);
   const Grid& g = kGrid;
   const Points X = random_nodes(g, 200, rng, true);
@@ -264,7 +269,7 @@ TEST(Spread, InterpolationOfLinearField) {
       const Vec3 exact = a + b * X[n];
       for (int c = 0; c < 3; ++c) {
         const double tol =
-            k == Kernel::Peskin4 ? 1e-13 : 0.0212 * b.row(c).cwiseAbs().dot(h) + 1e-13;
+            k != Kernel::Cosine4 ? 1e-13 : 0.0212 * b.row(c).cwiseAbs().dot(h) + 1e-13;
         EXPECT_NEAR(U[n][c], exact[c], tol) << "component " << c;
       }
     }
@@ -273,14 +278,16 @@ TEST(Spread, InterpolationOfLinearField) {
 
 TEST(Spread, ConservesTorqueWithPeskinKernel) {
   // Σ_faces x_face × f dV = Σ_n X_n × F_n needs the first moment, so it holds exactly for
-  // Peskin4 only; nodes stay clear of the periodic seam so x_face is unambiguous.
+  // the kernels with a zero first moment only; nodes stay clear of the periodic seam so x_face
+  // is unambiguous.
   std::mt19937 rng(5);
   const Grid& g = kGrid;
   const Points X = random_nodes(g, 300, rng, true), F = random_vectors(300, rng);
   Vec3 want = Vec3::Zero();
   for (std::size_t n = 0; n < X.size(); ++n) want += X[n].cross(F[n]);
+  for (Kernel kern : kMomentKernels) {
   Velocity f(g);
-  spread(g, X, F, f, Kernel::Peskin4);
+  spread(g, X, F, f, kern);
   Vec3 torque = Vec3::Zero();
   for (int c = 0; c < 3; ++c) {
     const Field& fc = component(f, c);
@@ -293,6 +300,7 @@ TEST(Spread, ConservesTorqueWithPeskinKernel) {
         }
   }
   EXPECT_NEAR((torque - want).norm(), 0.0, 1e-12);
+  }
 }
 
 TEST(Spread, IndependentOfThreadCount) {
@@ -338,6 +346,11 @@ TEST(Spread, RejectsNodesNearTheWall) {
   for (double y : {0.2 * dy, g.Ly - 0.2 * dy, -0.5})
     EXPECT_THROW(DeltaStencils(g, {Vec3(1.0, y, 0.5)}), std::runtime_error) << y;
   EXPECT_NO_THROW(DeltaStencils(g, {Vec3(1.0, 0.3 * dy, 0.5)}));
+  // Keep2Cells refuses what the kernel would reach beyond the wall: W/2 cells.
+  EXPECT_THROW(DeltaStencils(g, {Vec3(1.0, 2.9 * dy, 0.5)}, Kernel::Bao6, WallMode::Keep2Cells),
+               std::runtime_error);
+  EXPECT_NO_THROW(DeltaStencils(g, {Vec3(1.0, 1.6 * dy, 0.5)}, Kernel::Roma3, WallMode::Keep2Cells));
+  EXPECT_NO_THROW(DeltaStencils(g, {Vec3(1.0, 0.3 * dy, 0.5)}, Kernel::Bao6));
   EXPECT_THROW(DeltaStencils(g, {Vec3(1.0, std::nan(""), 0.5)}), std::runtime_error);
 }
 
@@ -355,11 +368,13 @@ TEST(Spread, MirrorAtTheWallsInterpolatesCouetteExactly) {
     X.push_back(Vec3(0.37, e * g.dy(), 0.81));
     X.push_back(Vec3(1.13, g.Ly - e * g.dy(), 0.22));
   }
-  Points V;
-  interpolate(DeltaStencils(g, X, Kernel::Peskin4), u, V, U);
-  for (std::size_t n = 0; n < X.size(); ++n) {
-    EXPECT_NEAR(V[n].x(), U * X[n].y() / g.Ly, 1e-12) << "y = " << X[n].y();
-    EXPECT_EQ(V[n].y(), 0.0);
+  for (Kernel k : kMomentKernels) {
+    Points V;
+    interpolate(DeltaStencils(g, X, k), u, V, U);
+    for (std::size_t n = 0; n < X.size(); ++n) {
+      EXPECT_NEAR(V[n].x(), U * X[n].y() / g.Ly, 1e-12) << "y = " << X[n].y();
+      EXPECT_EQ(V[n].y(), 0.0);
+    }
   }
 }
 
@@ -378,33 +393,37 @@ TEST(Spread, MirrorKeepsAdjointnessNearTheWalls) {
     X.push_back(Vec3(0.1 * n, y, 0.05 * n));
     F.push_back(Vec3(r(gen), r(gen), r(gen)));
   }
-  const DeltaStencils st(g, X);
-  spread(st, F, f);
-  Points V;
-  interpolate(st, u, V);
-  double lhs = 0, rhs = 0;
-  const double dV = g.dx() * g.dy() * g.dz();
-  for (int c = 0; c < 3; ++c) {
-    const Field& a = c == 0 ? f.u : c == 1 ? f.v : f.w;
-    const Field& b = c == 0 ? u.u : c == 1 ? u.v : u.w;
-    for (std::size_t m = 0; m < a.data.size(); ++m) lhs += a.data[m] * b.data[m] * dV;
-  }
-  for (std::size_t n = 0; n < X.size(); ++n) rhs += F[n].dot(V[n]);
-  EXPECT_NEAR(lhs, rhs, 1e-12 * (std::abs(lhs) + 1));
-  for (int k = 0; k < g.nz; ++k)
-    for (int i = 0; i < g.nx; ++i) {
-      EXPECT_EQ(f.v(i, 0, k), 0.0);
-      EXPECT_EQ(f.v(i, g.ny, k), 0.0);
+  for (Kernel kern : kKernels) {  // the folds of the 3- and 6-point stencils too
+    for (Field* c : {&f.u, &f.v, &f.w}) std::fill(c->data.begin(), c->data.end(), 0.0);
+    const DeltaStencils st(g, X, kern);
+    spread(st, F, f);
+    Points V;
+    interpolate(st, u, V);
+    double lhs = 0, rhs = 0;
+    const double dV = g.dx() * g.dy() * g.dz();
+    for (int c = 0; c < 3; ++c) {
+      const Field& a = c == 0 ? f.u : c == 1 ? f.v : f.w;
+      const Field& b = c == 0 ? u.u : c == 1 ? u.v : u.w;
+      for (std::size_t m = 0; m < a.data.size(); ++m) lhs += a.data[m] * b.data[m] * dV;
     }
+    for (std::size_t n = 0; n < X.size(); ++n) rhs += F[n].dot(V[n]);
+    EXPECT_NEAR(lhs, rhs, 1e-12 * (std::abs(lhs) + 1));
+    for (int k = 0; k < g.nz; ++k)
+      for (int i = 0; i < g.nx; ++i) {
+        EXPECT_EQ(f.v(i, 0, k), 0.0);
+        EXPECT_EQ(f.v(i, g.ny, k), 0.0);
+      }
+  }
 }
 
 TEST(Spread, NeverTouchesTheWallFaces) {
-  // Nodes exactly 2 dy from either wall are allowed; v on the wall faces j = 0, ny stays zero,
-  // and the force is still conserved.
+  // Nodes exactly at the kernel's reach (2 dy, 3 dy for Bao6) from either wall are allowed; v on
+  // the wall faces j = 0, ny stays zero, and the force is still conserved.
   const Grid& g = kGrid;
-  const Points X{Vec3(0.5, 2 * g.dy(), 0.3), Vec3(1.7, g.Ly - 2 * g.dy(), 0.9)};
   const Points F{Vec3(1, 2, 3), Vec3(-1, 5, 2)};
   for (Kernel k : kKernels) {
+    const double e = std::max(2.0, 0.5 * support(k)) * g.dy();
+    const Points X{Vec3(0.5, e, 0.3), Vec3(1.7, g.Ly - e, 0.9)};
     Velocity f(g);
     spread(g, X, F, f, k);
     for (int kk = 0; kk < g.nz; ++kk)

@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""Observed orders and Richardson-extrapolated values of a front-tracking grid sequence.
+
+Reads RUNDIR/n<N>/diagnostics.h5 (/quasi_steady, one held height, N cells in x) and writes
+OUTDIR/grid_sequence.json (a list of {h, eps, quantity, value, error, order, per_grid}) and
+OUTDIR/grid_sequence.md; with RUNDIR/kernels/<kernel>_r<r>/ (the paper grid, other kernels and
+retractions) also OUTDIR/kernels.json and a second table, set beside the boundary-element held
+points given as BEM files (their /quasi_steady row at the same h). The order comes from the three finest grids alone (never from a
+reference value): (f1 - f2)/(f2 - f3) = (Δ1^p - Δ2^p)/(Δ2^p - Δ3^p), solved for p by bisection.
+The error estimate is the difference of the extrapolations from the two finest triples when four
+grids exist, else the grid convergence index 1.25 |f3 - f2|/((Δ2/Δ3)^p - 1).
+Usage: grid_sequence.py RUNDIR OUTDIR [BEM.h5 ...]
+"""
+import json
+import pathlib
+import sys
+
+import h5py
+import numpy as np
+
+QUANTITIES = {"S22": lambda q, i: q["S_mem"][i][1][1] + q["S_vrat"][i][1][1],
+              "v_lat": lambda q, i: q["v_lat"][i], "v_slip": lambda q, i: q["v_slip"][i],
+              "D": lambda q, i: q["D"][i], "v_lat_isolated": lambda q, i: q["v_lat_isolated"][i],
+              "v_slip_isolated": lambda q, i: q["v_slip_isolated"][i]}
+
+
+def order(f, d):
+    """Observed order from three values f on spacings d (coarse to fine); None if not monotone."""
+    r = (f[0] - f[1]) / (f[1] - f[2]) if f[1] != f[2] else np.inf
+    if not np.isfinite(r) or r <= 0:
+        return None
+    g = lambda p: (d[0] ** p - d[1] ** p) / (d[1] ** p - d[2] ** p) - r
+    lo, hi = 0.05, 8.0
+    if g(lo) * g(hi) > 0:
+        return None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if g(lo) * g(mid) > 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def extrapolate(f, d, p):
+    return f[2] + (f[2] - f[1]) / ((d[1] / d[2]) ** p - 1.0)
+
+
+def attr(f, key):
+    v = f.attrs[key]
+    v = v.decode() if isinstance(v, bytes) else v
+    if isinstance(v, str) and v[:1] == "[":
+        return json.loads(v)
+    return v
+
+
+def bem_rows(files, h):
+    """{label: {quantity: value}} of the BEM rows at height h."""
+    out = {}
+    for name in files:
+        f = h5py.File(name)
+        q = f["quasi_steady"]
+        i = int(np.argmin(np.abs(q["h"][()] - h)))
+        if abs(q["h"][i] - h) > 1e-3:
+            continue
+        nodes = 10 * 4 ** int(attr(f, "particle.mesh_level")) + 2
+        out[f"BEM {nodes} nodes"] = {k: float(get(q, i)) for k, get in QUANTITIES.items()
+                                     if k in ("S22", "v_lat", "v_slip", "D")}
+    return out
+
+
+def kernel_table(rundir, h, bem):
+    rows = []
+    for p in sorted(pathlib.Path(rundir, "kernels").glob("*_r*")):
+        if not (p / "diagnostics.h5").exists():
+            continue
+        q = h5py.File(p / "diagnostics.h5")["quasi_steady"]
+        if len(q["h"]) == 0:
+            continue
+        k, r = p.name.rsplit("_r", 1)
+        row = {"kernel": k, "retraction": float(r), "h": round(float(q["h"][0]), 4),
+               "converged": bool(q["converged"][0])}
+        row.update({name: float(get(q, 0)) for name, get in QUANTITIES.items()})
+        rows.append(row)
+    md = []
+    if rows:
+        ref = next(iter(bem.values()), None)
+        md += ["", f"## Kernels and retraction at the paper grid (Δ = a/9.6), h = {h:.2f}", "",
+               "r in cells; ratios to the " + (next(iter(bem)) if ref else "(no BEM given)")
+               + "; V_lat iso: with the box's share removed (theory/box_correction.hpp).", "",
+               "| kernel | r | S22 | V_lat | V_lat iso | V_slip | V_slip iso | D | S22/BEM | V_lat iso/BEM | D/BEM |",
+               "|---|---|---|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            ratio = (lambda a, b: f"{r[a] / ref[b]:.3f}") if ref else (lambda a, b: "—")
+            md.append(f"| {r['kernel']} | {r['retraction']:g} | {r['S22']:.4f} | {r['v_lat']:.5f} | "
+                      f"{r['v_lat_isolated']:.5f} | {r['v_slip']:.5f} | {r['v_slip_isolated']:.5f} | "
+                      f"{r['D']:.4f} | {ratio('S22', 'S22')} | {ratio('v_lat_isolated', 'v_lat')} | "
+                      f"{ratio('D', 'D')} |")
+    for label, v in bem.items():
+        md.append(f"\n{label} at h = {h:.2f}: S22 = {v['S22']:.4f}, V_lat = {v['v_lat']:.5f}, "
+                  f"V_slip = {v['v_slip']:.5f}, D = {v['D']:.4f}.")
+    return rows, md
+
+
+def main(rundir, outdir, *bem_files):
+    runs = sorted((int(p.name[1:]), p) for p in pathlib.Path(rundir).glob("n*")
+                  if (p / "diagnostics.h5").exists())
+    if len(runs) < 3:
+        sys.exit(f"grid_sequence.py: {len(runs)} grids in {rundir}, need 3")
+    tables = [(n, h5py.File(p / "diagnostics.h5")["quasi_steady"], h5py.File(p / "diagnostics.h5"))
+              for n, p in runs]
+    n0, q0, f0 = tables[0]
+    L = float(attr(f0, "fronttrack.domain")[0])
+    eps = float(attr(f0, "particle.capillary"))
+    rows = []
+    for i, h in enumerate(q0["h"][()]):
+        for name, get in QUANTITIES.items():
+            cells = [n for n, _, _ in tables]
+            f = [float(get(q, i)) for _, q, _ in tables]
+            d = [L / n for n in cells]  # Δ/a (a = 1)
+            conv = [bool(q["converged"][i]) for _, q, _ in tables]
+            p = order(f[-3:], d[-3:])
+            row = {"h": round(float(h), 4), "eps": eps, "quantity": name,
+                   "per_grid": {f"a/{1 / x:.3g}": v for x, v in zip(d, f)},
+                   "converged": dict(zip([f"a/{1 / x:.3g}" for x in d], conv))}
+            if p is None:
+                row.update(value=f[-1], error=abs(f[-1] - f[-2]), order=None,
+                           note="not monotone on the three finest grids: finest value, "
+                                "error = last change")
+            else:
+                v = extrapolate(f[-3:], d[-3:], p)
+                if len(f) >= 4:
+                    p2 = order(f[-4:-1], d[-4:-1])
+                    v2 = extrapolate(f[-4:-1], d[-4:-1], p2) if p2 else f[-2]
+                    err, how = abs(v - v2), "difference of the two finest extrapolations"
+                else:
+                    err, how = 1.25 * abs(f[-1] - f[-2]) / ((d[-2] / d[-1]) ** p - 1.0), "GCI (Fs = 1.25)"
+                row.update(value=v, error=err, order=p, error_estimate=how)
+            rows.append(row)
+    out = pathlib.Path(outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "grid_sequence.json").write_text(json.dumps(rows, indent=1) + "\n")
+    grids = ", ".join(f"a/{n / L:.3g}" for n in [n for n, _, _ in tables])
+    md = ["# Front-tracking grid sequence at a held height",
+          "",
+          f"NH capsule, λ = 1, ε = {eps}, 2562 nodes, Re = {attr(f0, 'flow.reynolds')}, box "
+          f"{' × '.join(f'{x:g}' for x in attr(f0, 'fronttrack.domain'))} (a = 1), kernel "
+          f"`{attr(f0, 'fronttrack.kernel')}`; "
+          f"grids Δ = {grids}. Regenerate: `validation/ft/grid_sequence.sh OUTDIR`.",
+          "Order from the three finest grids only; error: "
+          + ("difference of the two finest extrapolations." if len(tables) >= 4 else "GCI with Fs = 1.25."),
+          "",
+          "| h | quantity | " + " | ".join(f"a/{n / L:.3g}" for n, _, _ in tables) + " | order | extrapolated | error |",
+          "|---|---|" + "---|" * len(tables) + "---|---|---|"]
+    for r in rows:
+        o = "—" if r["order"] is None else f"{r['order']:.2f}"
+        md.append(f"| {r['h']:.2f} | {r['quantity']} | " + " | ".join(f"{v:.5g}" for v in r["per_grid"].values())
+                  + f" | {o} | {r['value']:.5g} | {r['error']:.2g} |")
+    h0 = float(q0["h"][0])
+    kernels, kmd = kernel_table(rundir, h0, bem_rows(bem_files, h0))
+    if kernels:
+        (out / "kernels.json").write_text(json.dumps(kernels, indent=1) + "\n")
+    md += kmd
+    (out / "grid_sequence.md").write_text("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main(*sys.argv[1:])
