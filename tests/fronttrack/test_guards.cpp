@@ -53,6 +53,18 @@ TEST(FrontGuards, ParticleMustFitTheBox) {
   EXPECT_NE(e.find("y = 0"), std::string::npos) << e;
 }
 
+TEST(FrontGuards, KernelReachAndRetractionMustFit) {
+  // Δz = 0.625: L_z = 5 holds 2a + 4Δ = 4.5 (4-point kernels) but not 2a + 6Δ = 5.75 (bao6).
+  EXPECT_EQ(geometry_error({"fronttrack.kernel=\"roma3\""}), "");
+  std::string e = geometry_error({"fronttrack.kernel=\"bao6\""});
+  EXPECT_NE(e.find("L_z"), std::string::npos) << e;
+  EXPECT_NE(e.find("6 cells"), std::string::npos) << e;
+  // rΔ at most a/4.
+  EXPECT_EQ(geometry_error({"fronttrack.retraction=0.3"}), "");
+  e = geometry_error({"fronttrack.retraction=0.5"});
+  EXPECT_NE(e.find("fronttrack.retraction"), std::string::npos) << e;
+}
+
 TEST(FrontGuards, StableStepIsTheAutomaticStepAtUnitFactors) {
   for (const char* lambda : {"particle.viscosity_ratio=1", "particle.viscosity_ratio=0.2"})
     for (const char* eps : {"particle.capillary=0.3", "particle.capillary=0.01"}) {

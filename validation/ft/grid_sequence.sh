@@ -5,7 +5,8 @@
 # orders and Richardson-extrapolated S22, v_lat, v_slip, D to
 # validation/results/interface/grid_sequence.json, grid_sequence.md (and kernels.json). Runs already in OUTDIR are reused.
 # Usage: validation/ft/grid_sequence.sh OUTDIR
-#   env: FINEST=160, BIN=path/to/ftcapsule, CAL=calibration.txt, BEM="bem1.h5 bem2.h5"
+#   env: FINEST=160, BIN=path/to/ftcapsule, CAL=calibration.txt, BEM="bem1.h5 bem2.h5",
+#        PHASE=kernels (skip the grid runs), KERNELS="peskin4 roma3 bao6"
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-out/ft_grid_sequence}
@@ -14,6 +15,7 @@ mkdir -p "$out"
 case=validation/cases/fig05_07_08_09_nh_capsule_eps_sweep.toml
 grids=(64 96 128)
 [[ "${FINEST:-}" == 160 ]] && grids+=(160)
+[[ "${PHASE:-all}" == kernels ]] && grids=()  # PHASE=kernels: only the kernel runs and the tables
 for n in "${grids[@]}"; do
   dir="$out/n$n"
   [[ -f "$dir/diagnostics.h5" ]] && continue
@@ -27,8 +29,8 @@ done
 # CAL: calibration.txt of validation/ft/retraction_calibration.sh ("KERNEL r ..." lines).
 if [[ -n "${CAL:-}" ]]; then
   mkdir -p "$out/kernels"
-  for k in peskin4 roma3 bao6; do
-    for r in 0 $(awk -v k="$k" '$1 == k {print $2; exit}' "$CAL"); do
+  for k in ${KERNELS:-peskin4 roma3 bao6}; do
+    for r in $(awk -v k="$k" '$1 == k {print $2; exit}' "$CAL") 0; do
       dir="$out/kernels/${k}_r$r"
       [[ -f "$dir/diagnostics.h5" ]] && continue
       [[ "$k" == peskin4 && "$r" == 0 && -f "$out/n96/diagnostics.h5" ]] && { cp -r "$out/n96" "$dir"; continue; }
