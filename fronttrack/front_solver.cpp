@@ -42,6 +42,7 @@ FrontSolver::FrontSolver(const Case& c)
       kernel_(kernel_of(c.fronttrack.kernel)) {
   const Grid& g0 = flow_.grid();
   retraction_ = c.fronttrack.retraction * std::min({g0.dx(), g0.dy(), g0.dz()});
+  interp_retracted_ = c.fronttrack.retraction_mode != "spread";
   X = particle_.mesh().x;
   flow_.set_couette();
   if (particle_.variable_viscosity()) {
@@ -81,7 +82,7 @@ void FrontSolver::step(double dt) {
   Points U0, Uh, U1, F, Xh(X.size());
   {
     Stopwatch sw(tm.spread_interp);
-    stencils_.assign(g, at_transfer(X), kernel_);
+    stencils_.assign(g, interp_retracted_ ? at_transfer(X) : X, kernel_);
     interpolate(stencils_, flow_.u, U0, U);
   }
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
@@ -92,8 +93,14 @@ void FrontSolver::step(double dt) {
   {
     Stopwatch sw(tm.spread_interp);
     for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
-    stencils_.assign(g, at_transfer(Xh), kernel_);
-    spread(stencils_, F, f_);
+    if (interp_retracted_) {
+      stencils_.assign(g, at_transfer(Xh), kernel_);
+      spread(stencils_, F, f_);
+    } else {
+      spread_stencils_.assign(g, at_transfer(Xh), kernel_);
+      spread(spread_stencils_, F, f_);
+      stencils_.assign(g, Xh, kernel_);
+    }
     interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions
   }
   if (mu_n_) {
@@ -127,8 +134,8 @@ void FrontSolver::step(double dt) {
 
 void FrontSolver::sample_state(Points& F, Points& U) const {
   particle_.force().forces(X, F);
-  interpolate(DeltaStencils(flow_.grid(), transfer_points(X), kernel_), flow_.u, U,
-              flow_.properties().U_top);
+  interpolate(DeltaStencils(flow_.grid(), interp_retracted_ ? transfer_points(X) : X, kernel_),
+              flow_.u, U, flow_.properties().U_top);
 }
 
 double FrontSolver::automatic_dt() const {

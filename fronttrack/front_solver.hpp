@@ -37,6 +37,8 @@ class FrontSolver {
   // Where the force is spread and the velocity interpolated: X − rΔ n (outward node normals n,
   // r = fronttrack.retraction, Δ the smallest spacing); the nodes themselves stay at X. With
   // r > 0 the stresslet the fluid feels is Σ F ⊗ (X − rΔ n − x_c): the diagnostics report it.
+  // With fronttrack.retraction_mode = "spread" only the force is spread from there and the
+  // velocity is interpolated at X.
   Points transfer_points(const Points& Xs) const;
   double retraction_length() const { return retraction_; }
   // Held (quasi-steady) mode: the front moves with the interpolated velocity minus the
@@ -64,6 +66,8 @@ class FrontSolver {
   DeltaStencils stencils_;  // reused each step (no re-allocation)
   Kernel kernel_;           // fronttrack.kernel
   double retraction_ = 0;   // rΔ
+  bool interp_retracted_ = true;  // fronttrack.retraction_mode = "both"
+  DeltaStencils spread_stencils_;  // retraction_mode = "spread": the spreading points
   Points Xt_;               // transfer points of the current stencils (r > 0)
   const Points& at_transfer(const Points& Xs);  // Xs itself when r = 0
   std::unique_ptr<IndicatorFunction> indicator_;

@@ -58,6 +58,7 @@ std::span<const std::string_view> law_names() {
 }
 constexpr std::string_view kModes[] = {"transient", "quasi-steady"};
 constexpr std::string_view kKernels[] = {"cosine4", "peskin4", "roma3", "bao6"};
+constexpr std::string_view kRetractionModes[] = {"both", "spread"};
 
 template <class C, class F>
 void visit_keys(C& c, F&& f) {
@@ -86,6 +87,7 @@ void visit_keys(C& c, F&& f) {
   f("fronttrack", "viscous_tolerance", c.fronttrack.viscous_tolerance, pos);
   f("fronttrack", "kernel", c.fronttrack.kernel, Rule{.choices = kKernels});
   f("fronttrack", "retraction", c.fronttrack.retraction, nonneg);
+  f("fronttrack", "retraction_mode", c.fronttrack.retraction_mode, Rule{.choices = kRetractionModes});
   f("bem", "dt", c.bem.dt, nonneg);
   f("run", "mode", c.run.mode, Rule{.choices = kModes});
   f("run", "heights", c.run.heights, pos);

@@ -62,6 +62,9 @@ struct FrontTrackParams {
   // spacing) instead of at the nodes X: the fluid then sees a capsule of radius about
   // a + (c − r)Δ instead of a + cΔ (validation/ft/retraction_calibration.sh measures c per kernel).
   double retraction = 0.0;  // r, in cells, >= 0
+  // "both": spread from and interpolate at X − rΔn (the nodes move with the velocity there);
+  // "spread": spread from X − rΔn, interpolate at the nodes X (not adjoint).
+  std::string retraction_mode = "both";
 };
 
 struct BemParams {

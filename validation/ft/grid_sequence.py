@@ -158,6 +158,12 @@ def main(rundir, outdir, *bem_files):
     if kernels:
         (out / "kernels.json").write_text(json.dumps(kernels, indent=1) + "\n")
     md += kmd
+    cal = out / "retraction_calibration.txt"
+    if cal.exists():
+        md += ["", "## Retraction calibration (validation/ft/retraction_calibration.sh)", "",
+               "Rigid-sphere limit of a stiff capsule held at mid-channel, Δ = a/6.4, Re = 0.005; "
+               "c = (a_e − a)/Δ with a_e from S12(ε → 0)/box_factor = (10/3)π a_e³.", "", "```",
+               cal.read_text().rstrip(), "```"]
     (out / "grid_sequence.md").write_text("\n".join(md) + "\n")
     print("\n".join(md))
 

@@ -44,4 +44,5 @@ if [[ -n "${CAL:-}" ]]; then
   done
 fi
 # BEM: the boundary-element held point(s) at the same h, ε (diagnostics.h5 files, /quasi_steady).
+[[ -n "${CAL:-}" ]] && cp "$CAL" validation/results/interface/retraction_calibration.txt
 /usr/bin/python3 validation/ft/grid_sequence.py "$out" validation/results/interface ${BEM:-}
