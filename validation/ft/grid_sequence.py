@@ -75,7 +75,9 @@ def kernel_table(rundir, h, bem):
         if len(q["h"]) == 0:
             continue
         k, r = p.name.rsplit("_r", 1)
-        row = {"kernel": k, "retraction": float(r), "h": round(float(q["h"][0]), 4),
+        r, _, mode = r.partition("_")
+        row = {"kernel": k, "retraction": float(r), "retraction_mode": mode or "both",
+               "h": round(float(q["h"][0]), 4),
                "converged": bool(q["converged"][0])}
         row.update({name: float(get(q, 0)) for name, get in QUANTITIES.items()})
         rows.append(row)
@@ -85,11 +87,12 @@ def kernel_table(rundir, h, bem):
         md += ["", f"## Kernels and retraction at the paper grid (Δ = a/9.6), h = {h:.2f}", "",
                "r in cells; ratios to the " + (next(iter(bem)) if ref else "(no BEM given)")
                + "; V_lat iso: with the box's share removed (theory/box_correction.hpp).", "",
-               "| kernel | r | S22 | V_lat | V_lat iso | V_slip | V_slip iso | D | S22/BEM | V_lat iso/BEM | D/BEM |",
+               "| kernel | r (mode) | S22 | V_lat | V_lat iso | V_slip | V_slip iso | D | S22/BEM | V_lat iso/BEM | D/BEM |",
                "|---|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             ratio = (lambda a, b: f"{r[a] / ref[b]:.3f}") if ref else (lambda a, b: "—")
-            md.append(f"| {r['kernel']} | {r['retraction']:g} | {r['S22']:.4f} | {r['v_lat']:.5f} | "
+            mode = "" if r["retraction"] == 0 else f" ({r['retraction_mode']})"
+            md.append(f"| {r['kernel']} | {r['retraction']:g}{mode} | {r['S22']:.4f} | {r['v_lat']:.5f} | "
                       f"{r['v_lat_isolated']:.5f} | {r['v_slip']:.5f} | {r['v_slip_isolated']:.5f} | "
                       f"{r['D']:.4f} | {ratio('S22', 'S22')} | {ratio('v_lat_isolated', 'v_lat')} | "
                       f"{ratio('D', 'D')} |")

@@ -42,6 +42,15 @@ if [[ -n "${CAL:-}" ]]; then
         --quiet --threads 1
     done
   done
+  # The default kernel's calibrated r with the velocity interpolated at the nodes instead.
+  r=$(awk '$1 == "peskin4" {print $2; exit}' "$CAL")
+  dir="$out/kernels/peskin4_r${r}_spread"
+  [[ -f "$dir/diagnostics.h5" ]] || nice -n 10 "$bin" run $case --out "$dir" \
+    --set particle.capillary=0.1 --set particle.mesh_level=4 --set "fronttrack.cells=[96, 96, 48]" \
+    --set fronttrack.retraction=$r --set fronttrack.retraction_mode=\"spread\" \
+    --set run.mode=quasi-steady --set "run.heights=[2.0]" --set run.tolerance=0.005 \
+    --set run.t_end=40 --set run.output_interval=0.1 --set run.snapshot_interval=0 \
+    --quiet --threads 1
 fi
 # BEM: the boundary-element held point(s) at the same h, ε (diagnostics.h5 files, /quasi_steady).
 [[ -n "${CAL:-}" ]] && cp "$CAL" validation/results/interface/retraction_calibration.txt
