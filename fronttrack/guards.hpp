@@ -17,7 +17,7 @@ namespace caps::ft {
 
 // Front nodes must stay this many Δy from a wall (the band of DeltaStencils, WallMode::Mirror).
 inline constexpr double kWallGapCells = 0.25;
-// Most cells a node may move in one step in each direction; the kernel reaches 2.
+// Most cells a node may move in one step in each direction; the kernels reach 1.5 to 3.
 inline constexpr double kMaxCellsPerStep = 1.0;
 
 // Throws CaseError("SOURCE: key: reason") when the particle does not fit the box.
