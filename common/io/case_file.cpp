@@ -57,7 +57,8 @@ std::span<const std::string_view> law_names() {
   return names;
 }
 constexpr std::string_view kModes[] = {"transient", "quasi-steady"};
-constexpr std::string_view kKernels[] = {"cosine4", "peskin4"};
+constexpr std::string_view kKernels[] = {"cosine4", "peskin4", "roma3", "bao6"};
+constexpr std::string_view kRetractionModes[] = {"both", "spread"};
 
 template <class C, class F>
 void visit_keys(C& c, F&& f) {
@@ -85,6 +86,8 @@ void visit_keys(C& c, F&& f) {
   f("fronttrack", "safety", c.fronttrack.safety, pos);
   f("fronttrack", "viscous_tolerance", c.fronttrack.viscous_tolerance, pos);
   f("fronttrack", "kernel", c.fronttrack.kernel, Rule{.choices = kKernels});
+  f("fronttrack", "retraction", c.fronttrack.retraction, nonneg);
+  f("fronttrack", "retraction_mode", c.fronttrack.retraction_mode, Rule{.choices = kRetractionModes});
   f("bem", "dt", c.bem.dt, nonneg);
   f("bem", "tolerance", c.bem.tolerance, pos);
   f("bem", "continuation", c.bem.continuation, any);
