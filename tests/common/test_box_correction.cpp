@@ -218,6 +218,62 @@ TEST(BoxLattice, ConvergesInTheLatticeSize) {
               d.value(1));
 }
 
+TEST(BoxLattice, SingleRowLimitIsTheDirectRowSum) {
+  // L_x → ∞: the lattice becomes one row of images L_z apart, whose sum Σ_{k≠0} u^B(kL_z)
+  // converges absolutely along the row (u_x ∝ |k|⁻³ at the pole's height) and is summed here
+  // directly to |k| = 2·10⁵. Each other row, X = iL_x away (X ≫ L_z), acts as a line of
+  // stresslets, u ∝ h/(L_z X²) + O(X⁻⁴) for u_x, u_z (u_y ∝ X⁻³): the lattice minus the row
+  // falls as L_x⁻², and Richardson over L_x = 100, 200 leaves O(h³/(L_z L_x⁴)) ≈ 10⁻⁷ ≪ 2·10⁻⁶.
+  // Without the other rows (or with them summed wrongly) the difference is ≈ 10⁻⁴.
+  const double h = 2.0, Lz = 5.0;
+  const Vec3 xc(0.0, h, 0.0);
+  Vec3 row = Vec3::Zero();
+  for (int k = 200000; k >= 1; --k)  // small terms first
+    for (int sgn : {-1, 1})
+      row += blake_stresslet_velocity(kGeneric, Vec3(0.0, h, sgn * k * Lz), xc);
+  const Vec3 s1 = lattice_images(kGeneric, h, {100.0, 10.0, Lz}).value;
+  const Vec3 s2 = lattice_images(kGeneric, h, {200.0, 10.0, Lz}).value;
+  const Vec3 limit = (4.0 * s2 - s1) / 3.0;
+  EXPECT_GT(row.cwiseAbs().maxCoeff(), 1e-3);  // a real test: the row's flow is not small
+  EXPECT_NEAR((s1(0) - row(0)) / (s2(0) - row(0)), 4.0, 0.2);  // the L_x⁻² approach
+  EXPECT_LT((limit - row).cwiseAbs().maxCoeff(), 2e-6);
+  std::printf("row of images, h = %.1f: direct (%.8f, %.8f, %.8f); L_x = 100: (%.8f, %.8f, %.8f), "
+              "200: (%.8f, %.8f, %.8f), extrapolated (%.8f, %.8f, %.8f)\n", h, row(0), row(1), row(2),
+              s1(0), s1(1), s1(2), s2(0), s2(1), s2(2), limit(0), limit(1), limit(2));
+}
+
+TEST(BoxLattice, SingleImageLimitNearAPole) {
+  // Close to one pole of a sparse lattice (L = 2000, distance δ ≈ 0.3 from the image (1, 0)),
+  // the sum over every pole is that pole's own Blake flow (∝ δ⁻²) plus the rest of the lattice:
+  // its plane mean, at most S₁₂/(μA) = 2·10⁻⁶, and the ρ⁻³ far fields, ≈ 9S h/L³ ≈ 10⁻⁸. So the
+  // poles sit at (iL_x, h, kL_z) and none is dropped or doubled.
+  const BoxSize box{2000.0, 10.0, 2000.0};
+  const double h = 2.0;
+  for (const Vec3& d : {Vec3(0.3, 0.0, 0.0), Vec3(0.0, 0.2, -0.2), Vec3(-0.1, -0.1, 0.25)}) {
+    const Vec3 pole(box.Lx, h, 0.0), x = pole + d;
+    const Vec3 single = blake_stresslet_velocity(kGeneric, pole, x);
+    const Vec3 all = windowed_lattice_sum(kGeneric, h, x, box, 32.0 * box.Lx, true);
+    EXPECT_GT(single.norm(), 0.5);
+    EXPECT_LT((all - single).cwiseAbs().maxCoeff(), 1e-5) << "d = " << d.transpose();
+  }
+}
+
+TEST(BoxLattice, QuarterTurnMapsTheLatticeSum) {
+  // A quarter turn about y (x → z, z → −x) maps the box L_x × L_y × L_z onto L_z × L_y × L_x
+  // and S onto QSQᵀ: the images of the turned problem are Q times those of the first.
+  Mat3 Q;
+  Q << 0, 0, -1, 0, 1, 0, 1, 0, 0;  // (x, y, z) → (−z, y, x)
+  const Mat3 S = kGeneric, SQ = Q * S * Q.transpose();
+  const double h = 2.0;
+  const LatticeSum a = lattice_images(S, h, {10.0, 10.0, 5.0});
+  const LatticeSum b = lattice_images(SQ, h, {5.0, 10.0, 10.0});
+  EXPECT_GT(a.value.norm(), 1e-3);
+  EXPECT_LT((b.value - Q * a.value).cwiseAbs().maxCoeff(), 1e-9);
+  const BoxCorrection ca = box_correction(S, h, {10.0, 10.0, 5.0});
+  const BoxCorrection cb = box_correction(SQ, h, {5.0, 10.0, 10.0});
+  EXPECT_LT((cb.total - Q * ca.total).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(BoxLattice, MeanFlowAboveTheSheetIsMinusSxyOverMuA) {
   // The momentum balance through the lattice: far above the sheet every k ≠ 0 mode has died
   // (e^{−2π·7/2} ≈ 3e−10), so the whole lattice, self included, gives −(S₁₂, 0, S₂₃)/(μA).

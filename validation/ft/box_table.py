@@ -1,0 +1,97 @@
+#!/usr/bin/env python3
+"""Table of validation/ft/box_check.sh: held front-tracking points in several boxes, the
+measured change of V_slip and V_lat between boxes against the change the box correction
+predicts (common/theory/box_correction.hpp, from each run's measured stresslet).
+Criterion (fixed before the runs): |predicted - measured| <= 0.2 |measured|.
+Usage: box_table.py OUTDIR RUN [RUN ...]   (RUN: a folder under OUTDIR with diagnostics.h5)"""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+TOL = 0.2
+
+
+def parts(path):
+    """The correction's parts per row, from caps_box_correction (the box of the file)."""
+    text = subprocess.run(["./build/common/caps_box_correction", str(path)], check=True,
+                          capture_output=True, text=True).stdout.splitlines()
+    head = next(i for i, l in enumerate(text) if l.split()[:2] == ["h", "images_x"])
+    keys = text[head].split()
+    return [dict(zip(keys, map(float, l.split()))) for l in text[head + 1:] if l.strip()]
+
+
+def load(outdir, name):
+    path = Path(outdir) / name / "diagnostics.h5"
+    f = h5py.File(path, "r")
+    q = f["quasi_steady"]
+    box = json.loads(f.attrs["fronttrack.domain"])
+    cells = json.loads(f.attrs["fronttrack.cells"])
+    rows = []
+    for i, p in enumerate(parts(path)):
+        S = q["S_mem"][i] + q["S_vrat"][i]
+        rows.append(dict(run=name, box=box, cells=cells, Re=float(f.attrs["flow.reynolds"]),
+                         h=float(q["h"][i]), converged=int(q["converged"][i]),
+                         v_lat=float(q["v_lat"][i]), v_slip=float(q["v_slip"][i]), D=float(q["D"][i]),
+                         S12=float(S[0][1]), S22=float(S[1][1]), S11=float(S[0][0]),
+                         dV_slip=p["dV_slip"], dV_lat=p["dV_lat"], images_x=p["images_x"],
+                         top_mean=p["top_mean"], top_modes=p["top_modes"], images_y=p["images_y"],
+                         top_y=p["top_y"], v_slip_iso=float(q["v_slip_isolated"][i]),
+                         v_lat_iso=float(q["v_lat_isolated"][i])))
+    return rows
+
+
+def compare(a, b):
+    """Box a against box b at one height: measured and predicted changes of V_slip, V_lat."""
+    out = dict(a=a["run"], b=b["run"], h=a["h"])
+    for v, c in (("v_slip", "dV_slip"), ("v_lat", "dV_lat")):
+        meas, pred = a[v] - b[v], a[c] - b[c]
+        out[v] = dict(measured=meas, predicted=pred, ratio=pred / meas if meas else float("nan"),
+                      passed=bool(abs(pred - meas) <= TOL * abs(meas)))
+    return out
+
+
+def main():
+    outdir, names = sys.argv[1], sys.argv[2:]
+    runs = {n: load(outdir, n) for n in names}
+    heights = sorted({round(r["h"], 3) for rs in runs.values() for r in rs})
+    lines = ["# Box correction against larger boxes", "",
+             "Held front-tracking points (validation/ft/box_check.sh); S = S_mem + S_vrat of each run; "
+             "ΔV: the box's share predicted by common/theory/box_correction (images + top mean + top modes); "
+             "iso = V − ΔV. Criterion: |predicted − measured| ≤ 20 % of |measured|.", "",
+             "| box (a) | cells | Re | h | conv | V_slip | V_lat | D | S₁₂ | S₂₂ | images_x | top_mean | top_modes "
+             "| ΔV_slip | ΔV_lat | V_slip iso | V_lat iso |", "|" + "---|" * 17]
+    for n in names:
+        for r in runs[n]:
+            lines.append("| {} | {} | {:g} | {:.3f} | {} | {:.5f} | {:.5f} | {:.4f} | {:.3f} | {:.3f} | {:.5f} | "
+                         "{:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.5f} |".format(
+                             "×".join(f"{x:g}" for x in r["box"]), "×".join(map(str, r["cells"])), r["Re"],
+                             r["h"], r["converged"], r["v_slip"], r["v_lat"], r["D"], r["S12"], r["S22"],
+                             r["images_x"], r["top_mean"], r["top_modes"], r["dV_slip"], r["dV_lat"],
+                             r["v_slip_iso"], r["v_lat_iso"]))
+    comps = []
+    for h in heights:
+        at = [next((r for r in runs[n] if abs(r["h"] - h) < 1e-3), None) for n in names]
+        at = [r for r in at if r is not None]
+        pairs = [(at[i], at[i + 1]) for i in range(len(at) - 1)]
+        if len(at) > 2:
+            pairs.append((at[0], at[-1]))
+        comps += [compare(a, b) for a, b in pairs]
+    lines += ["", "| h | box A → box B | quantity | measured V_A − V_B | predicted ΔV_A − ΔV_B | predicted/measured | within 20 % |",
+              "|---|---|---|---|---|---|---|"]
+    box_of = {n: "×".join(f"{x:g}" for x in runs[n][0]["box"]) for n in names}
+    for c in comps:
+        for v, label in (("v_slip", "V_slip"), ("v_lat", "V_lat")):
+            d = c[v]
+            lines.append(f"| {c['h']:.3f} | {box_of[c['a']]} → {box_of[c['b']]} | {label} | {d['measured']:+.5f} | "
+                         f"{d['predicted']:+.5f} | {d['ratio']:.3f} | {'yes' if d['passed'] else 'no'} |")
+    Path(outdir, "box_check.md").write_text("\n".join(lines) + "\n")
+    Path(outdir, "box_check.json").write_text(json.dumps(dict(runs=runs, comparisons=comps), indent=1))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
