@@ -80,6 +80,46 @@ TEST(FrontQuasiSteady, HoldsTheHeightAndMatchesTheBoundaryElementShape) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(FrontQuasiSteady, BoxChangeOfTheSlipIsThePredictedOne) {
+  // Fixed physics, not earlier output: the same held capsule in two boxes that differ only in
+  // L_z (4a and 8a, the same Δ = a/4 and grid phase). The change of V_slip between them is what
+  // the images and the top wall of each box add, predicted from each run's own stresslet by
+  // the point-stresslet lattice sum and the momentum balance (theory/box_correction.hpp). At
+  // Re = 0.005 the box's mean flow follows the stresslet within Re L_y² ≈ 0.2 γ̇⁻¹, so the
+  // prediction holds at every instant of the transient, and the runs are compared at t = 3.
+  // Tolerance, fixed from what the model neglects: the 20 % plus the capsules' higher
+  // multipoles, relative order (a/L_z)² ≈ 6 % at L_z = 4a: 26 %. (Production resolution,
+  // validation/results/ft_box: 6–8 % off.) A wrong sign or a missing Couette term (half the
+  // predicted change here) fails it.
+  const double Lz[2] = {4.0, 8.0};
+  const int nz[2] = {16, 32};
+  const auto dir = std::filesystem::temp_directory_path() / "caps_ft_box_change";
+  std::filesystem::remove_all(dir);
+  double v_slip[2], dV[2], top_mean[2];
+  for (int b = 0; b < 2; ++b) {
+    Case c = parse_case(kCase, "held");
+    c.flow.reynolds = 0.005;
+    c.run.t_end = 3.0;
+    c.fronttrack.domain = {8.0, 6.0, Lz[b]};
+    c.fronttrack.cells = {32, 24, nz[b]};
+    const auto out = dir / ("Lz" + std::to_string(b));
+    ASSERT_EQ(ft::run(c, {out, true, false, 1e9}), 0);
+    const auto q = *read_diagnostics(out / "diagnostics.h5").quasi_steady;
+    const auto bc = theory::box_correction(q.S_mem[0] + q.S_vrat[0], q.h[0], {8.0, 6.0, Lz[b]});
+    v_slip[b] = q.v_slip[0];
+    dV[b] = bc.dV_slip;
+    top_mean[b] = -bc.top_mean(0);
+  }
+  const double measured = v_slip[0] - v_slip[1], predicted = dV[0] - dV[1];
+  std::printf("L_z = 4 -> 8: V_slip %.5f -> %.5f, measured change %.5f, predicted %.5f (ratio %.3f)\n",
+              v_slip[0], v_slip[1], measured, predicted, predicted / measured);
+  EXPECT_GT(measured, 0.0);  // the denser lattice makes the capsule lag more
+  EXPECT_NEAR(predicted, measured, 0.26 * std::abs(measured));
+  // The Couette term is a real part of it: without it the prediction would be off by more.
+  EXPECT_GT(std::abs(top_mean[0] - top_mean[1]), 0.26 * std::abs(measured));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(FrontQuasiSteady, RefusesResume) {
   const Case c = parse_case(kCase, "held");
   EXPECT_THROW(ft::run(c, {std::filesystem::temp_directory_path() / "caps_ft_held_resume", true, true, 1e9}),

@@ -10,7 +10,6 @@ import sys
 from pathlib import Path
 
 import h5py
-import numpy as np
 
 TOL = 0.2
 

@@ -1,0 +1,184 @@
+#!/usr/bin/env python3
+"""Acceptance table of front tracking (FT) against the boundary elements (BEM), NH, λ = 1
+(issue: cross-method agreement, item 6), regenerated from held-run outputs.
+
+  acceptance.py RUNS [--grid validation/results/interface/grid_sequence.json] [--out validation/results]
+
+RUNS holds the folders of validation/ft/acceptance_runs.sh: bem_eps<ε>_level<L>/ and
+ft_eps<ε>_Re<Re>_n<cells>/, each with a /quasi_steady table (diagnostics.h5).
+The optional grid file is a JSON list of {"h", "eps", "quantity", "value", "error"}: Richardson-
+extrapolated FT values (quantity: v_lat, v_slip, S22, D, raw in the paper's box, or v_lat_isolated,
+v_slip_isolated); where it is absent or has no entry, the FT value is the finest grid's, marked so.
+
+FT value compared = grid-extrapolated (if given), box-corrected (isolated: V − ΔV_box from the
+run's own stresslet), at the smallest Re run (the inertial share V(Re_max) − V(Re_min) is shown).
+BEM value = the finest mesh level; with two levels, the difference is its error column.
+Tolerances (the issue's, fixed): V_lat 5 %, V_slip 10 %, S22 10 %, D 3 %."""
+import argparse
+import json
+import re
+from pathlib import Path
+
+import h5py
+
+TOL = {"v_lat": 0.05, "v_slip": 0.10, "S22": 0.10, "D": 0.03}
+LABEL = {"v_lat": "V_lat", "v_slip": "V_slip", "S22": "S₂₂", "D": "D"}
+EPS, HEIGHTS = (0.1, 0.3, 0.6), (1.5, 2.0, 3.0)
+
+
+def rows_of(path):
+    f = h5py.File(path / "diagnostics.h5", "r")
+    q = f["quasi_steady"]
+    out = {}
+    for i in range(len(q["h"])):
+        S = q["S_mem"][i] + q["S_vrat"][i]
+        r = dict(h=float(q["h"][i]), converged=int(q["converged"][i]), v_lat=float(q["v_lat"][i]),
+                 v_slip=float(q["v_slip"][i]), D=float(q["D"][i]), S22=float(S[1][1]))
+        if "v_lat_isolated" in q:
+            r["v_lat_isolated"] = float(q["v_lat_isolated"][i])
+            r["v_slip_isolated"] = float(q["v_slip_isolated"][i])
+        out[round(r["h"], 2)] = r
+    return out, {k: f.attrs[k] for k in ("fronttrack.cells", "fronttrack.domain", "flow.reynolds")
+                 if k in f.attrs}
+
+
+def load(runs):
+    bem, ft = {}, {}
+    for d in sorted(Path(runs).iterdir()):
+        if not (d / "diagnostics.h5").exists():
+            continue
+        m = re.fullmatch(r"bem_eps([\d.]+)_level(\d+)", d.name)
+        if m:
+            bem.setdefault(float(m[1]), {})[int(m[2])] = rows_of(d)[0]
+        m = re.fullmatch(r"ft_eps([\d.]+)_Re([\d.]+)_n(\w+)", d.name)
+        if m:
+            rows, attrs = rows_of(d)
+            ft.setdefault(float(m[1]), {}).setdefault(m[3], {})[float(m[2])] = (rows, attrs)
+    return bem, ft
+
+
+def grid_values(path):
+    if not path or not Path(path).exists():
+        return {}
+    out = {}
+    for e in json.loads(Path(path).read_text()):
+        out[(round(float(e["eps"]), 3), round(float(e["h"]), 2), e["quantity"])] = (
+            float(e["value"]), float(e.get("error", 0.0)))
+    return out
+
+
+def finest(d):
+    """The entry of the finest FT grid (most cells)."""
+    return d[max(d, key=lambda n: eval(d[n][min(d[n])][1]["fronttrack.cells"].replace(" ", "").replace(",", "*")
+                                        .strip("[]")))] if d else None
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs")
+    ap.add_argument("--grid", default="validation/results/interface/grid_sequence.json")
+    ap.add_argument("--out", default="validation/results")
+    a = ap.parse_args()
+    bem, ft = load(a.runs)
+    grid = grid_values(a.grid)
+    table = []
+    for eps in EPS:
+        for h in HEIGHTS:
+            levels = bem.get(eps, {})
+            b = {L: levels[L][h] for L in sorted(levels) if h in levels[L]}
+            f = finest(ft.get(eps, {}))
+            for q in ("v_lat", "v_slip", "S22", "D"):
+                row = dict(eps=eps, h=h, quantity=q, tolerance=TOL[q], status="not run")
+                if b:
+                    L = max(b)
+                    row.update(bem=b[L][q], bem_level=L, bem_converged=b[L]["converged"],
+                               bem_error=abs(b[L][q] - b[min(b)][q]) if len(b) > 1 else None)
+                if f and any(h in rows for rows, _ in f.values()):
+                    res = sorted(r for r in f if h in f[r][0])
+                    lo, hi = f[res[0]][0][h], f[res[-1]][0][h]
+                    row.update(ft_cells=f[res[0]][1]["fronttrack.cells"], ft_re=res[0], ft_raw=lo[q],
+                               ft_converged=lo["converged"])
+                    box = lo[q] - lo[q + "_isolated"] if q in ("v_lat", "v_slip") else 0.0
+                    row["box"] = box
+                    row["inertia"] = hi[q] - lo[q] if len(res) > 1 else None
+                    row["inertia_re"] = (res[-1], res[0]) if len(res) > 1 else None
+                    # Grid-extrapolated raw value at the larger Re (the grid sequence's Re, 0.05
+                    # unless it says): raw_inf; then FT compared = raw_inf − box − inertia.
+                    g, iso = grid.get((eps, h, q + "_isolated")), True
+                    if g is None:
+                        g, iso = grid.get((eps, h, q)), False
+                    at_hi = hi if len(res) > 1 else lo
+                    if g is not None:
+                        raw_inf = g[0] + (box if iso else 0.0)
+                        row.update(grid="extrapolated", ft_grid=raw_inf, ft_grid_error=g[1],
+                                   grid_share=at_hi[q] - raw_inf)
+                        ft_val = raw_inf - box - (row["inertia"] or 0.0)
+                    else:
+                        row.update(grid="finest grid, not extrapolated", grid_share=None)
+                        ft_val = lo[q] - box
+                    row["ft"] = ft_val
+                if "ft" in row and "bem" in row:
+                    row["rel"] = (row["ft"] - row["bem"]) / abs(row["bem"])
+                    row["status"] = "pass" if abs(row["rel"]) <= TOL[q] else "fail"
+                table.append(row)
+    write(table, ft, bem, a)
+
+
+def rel(r):
+    return "—" if "rel" not in r else f"{100 * r['rel']:+.1f} %"
+
+
+def fmt(v, p=5):
+    return "—" if v is None else f"{v:.{p}f}"
+
+
+def write(table, ft, bem, a):
+    md = ["# Acceptance: front tracking against the boundary elements (NH, λ = 1)", "",
+          "Regenerated by `validation/ft/acceptance.py` from the held runs of `validation/ft/acceptance_runs.sh`. "
+          "FT: box-corrected (isolated), at the smallest Re run, grid-extrapolated where "
+          "`validation/results/interface/grid_sequence.json` has the point (else the finest grid run, marked). "
+          "BEM: finest mesh level run (error column: difference to the coarser level, where both ran). "
+          "Tolerances: V_lat 5 %, V_slip 10 %, S₂₂ 10 %, D 3 %.", "",
+          "| ε | h/a | quantity | BEM | BEM err | FT compared | FT raw | box ΔV | inertia | FT grid | FT−BEM | tol | status |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in table:
+        p = 4 if r["quantity"] in ("S22", "D") else 5
+        md.append(f"| {r['eps']} | {r['h']} | {LABEL[r['quantity']]} | {fmt(r.get('bem'), p)}"
+                  f"{'' if r.get('bem_converged', 1) else '*'} | {fmt(r.get('bem_error'), p)} | {fmt(r.get('ft'), p)} | "
+                  f"{fmt(r.get('ft_raw'), p)}{'' if r.get('ft_converged', 1) else '*'} | {fmt(r.get('box') if 'ft' in r else None, p)} | "
+                  f"{fmt(r.get('inertia'), p)} | {r.get('grid', '—')} | "
+                  f"{rel(r)} | "
+                  f"{100 * r['tolerance']:.0f} % | {r['status']} |")
+    md += ["", "\\* not steady to the tolerance within t_end.", ""]
+    md += decomposition(table)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "acceptance.md").write_text("\n".join(md) + "\n")
+    (out / "acceptance.json").write_text(json.dumps(table, indent=1))
+    print("\n".join(md))
+
+
+def decomposition(table):
+    """FT raw (paper box, run grid, larger Re) − BEM = grid + box + inertia + remainder."""
+    md = ["## Decomposition of FT − BEM in the paper's box (10a × 10a × 5a)", "",
+          "FT raw at the run's grid and Re = the larger Re run, minus the BEM: "
+          "grid = raw − grid-extrapolated (where the grid sequence has the point), box = the predicted "
+          "ΔV_box, inertia = V(Re_max) − V(Re_min), remainder = the rest.", "",
+          "| ε | h/a | quantity | FT raw − BEM | grid | box | inertia | remainder |", "|---|---|---|---|---|---|---|---|"]
+    for r in table:
+        if "ft" not in r or "bem" not in r:
+            continue
+        inertia = r.get("inertia") or 0.0
+        raw = r["ft_raw"] + inertia  # at the larger Re
+        grid = r.get("grid_share")
+        total = raw - r["bem"]
+        rem = total - (grid or 0.0) - r["box"] - inertia
+        p = 4 if r["quantity"] in ("S22", "D") else 5
+        md.append(f"| {r['eps']} | {r['h']} | {LABEL[r['quantity']]} | {total:+.{p}f} | "
+                  f"{'not run' if grid is None else f'{grid:+.{p}f}'} | {r['box']:+.{p}f} | "
+                  f"{'not run' if r.get('inertia') is None else f'{inertia:+.{p}f}'} | {rem:+.{p}f} |")
+    return md
+
+
+if __name__ == "__main__":
+    main()
