@@ -10,8 +10,14 @@ import sys
 from pathlib import Path
 
 import h5py
+import numpy as np
 
 TOL = 0.2
+# The capsule's own wall image as a point stresslet (4.17): V_x = −3S₁₂/(32πh²), V_y = −9S₂₂/(64πh²).
+# Not part of the box correction; shown because the box also changes S (the images strain the
+# capsule), and with S the capsule's own-image drift, which no image sum removes.
+OWN = {"v_slip": lambda r: 3 * r["S12"] / (32 * np.pi * r["h"] ** 2),
+       "v_lat": lambda r: -9 * r["S22"] / (64 * np.pi * r["h"] ** 2)}
 
 
 def parts(path):
@@ -48,8 +54,10 @@ def compare(a, b):
     out = dict(a=a["run"], b=b["run"], h=a["h"])
     for v, c in (("v_slip", "dV_slip"), ("v_lat", "dV_lat")):
         meas, pred = a[v] - b[v], a[c] - b[c]
+        own = OWN[v](a) - OWN[v](b)
         out[v] = dict(measured=meas, predicted=pred, ratio=pred / meas if meas else float("nan"),
-                      passed=bool(abs(pred - meas) <= TOL * abs(meas)))
+                      passed=bool(abs(pred - meas) <= TOL * abs(meas)), own_image_change=own,
+                      ratio_with_own=(pred + own) / meas if meas else float("nan"))
     return out
 
 
@@ -79,14 +87,18 @@ def main():
         if len(at) > 2:
             pairs.append((at[0], at[-1]))
         comps += [compare(a, b) for a, b in pairs]
-    lines += ["", "| h | box A → box B | quantity | measured V_A − V_B | predicted ΔV_A − ΔV_B | predicted/measured | within 20 % |",
-              "|---|---|---|---|---|---|---|"]
+    lines += ["", "Own-image change: the point-stresslet drift (4.17) of S_A minus that of S_B (the box changes "
+              "the capsule's S, and with it its own wall-induced drift; not part of the correction, shown for the cause).", "",
+              "| h | box A → box B | quantity | measured V_A − V_B | predicted ΔV_A − ΔV_B | predicted/measured "
+              "| within 20 % | own-image change | (predicted + own)/measured |",
+              "|---|---|---|---|---|---|---|---|---|"]
     box_of = {n: "×".join(f"{x:g}" for x in runs[n][0]["box"]) for n in names}
     for c in comps:
         for v, label in (("v_slip", "V_slip"), ("v_lat", "V_lat")):
             d = c[v]
             lines.append(f"| {c['h']:.3f} | {box_of[c['a']]} → {box_of[c['b']]} | {label} | {d['measured']:+.5f} | "
-                         f"{d['predicted']:+.5f} | {d['ratio']:.3f} | {'yes' if d['passed'] else 'no'} |")
+                         f"{d['predicted']:+.5f} | {d['ratio']:.3f} | {'yes' if d['passed'] else 'no'} | "
+                         f"{d['own_image_change']:+.5f} | {d['ratio_with_own']:.3f} |")
     Path(outdir, "box_check.md").write_text("\n".join(lines) + "\n")
     Path(outdir, "box_check.json").write_text(json.dumps(dict(runs=runs, comparisons=comps), indent=1))
     print("\n".join(lines))
