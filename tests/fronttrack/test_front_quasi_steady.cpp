@@ -88,9 +88,9 @@ TEST(FrontQuasiSteady, BoxChangeOfTheSlipIsThePredictedOne) {
   // Re = 0.005 the box's mean flow follows the stresslet within Re L_y² ≈ 0.2 γ̇⁻¹, so the
   // prediction holds at every instant of the transient, and the runs are compared at t = 3.
   // Tolerance, fixed from what the model neglects: the 20 % plus the capsules' higher
-  // multipoles, relative order (a/L_z)² ≈ 6 % at L_z = 4a: 26 %. (Production resolution,
-  // validation/results/ft_box: 6–8 % off.) A wrong sign or a missing Couette term (half the
-  // predicted change here) fails it.
+  // multipoles, relative order (a/L_z)² ≈ 6 % at L_z = 4a: 26 %. (At Δ = a/6.4, 2562 nodes,
+  // validation/results/ft_box: within 0.3–2.6 % at Re = 0.005, 0.5–8 % at Re = 0.05.) A wrong
+  // sign or a missing Couette term fails it (checked below).
   const double Lz[2] = {4.0, 8.0};
   const int nz[2] = {16, 32};
   const auto dir = std::filesystem::temp_directory_path() / "caps_ft_box_change";

@@ -99,7 +99,7 @@ def main():
                     row.update(ft_cells=f[res[0]][1]["fronttrack.cells"], ft_re=res[0], ft_raw=lo[q],
                                ft_converged=lo["converged"])
                     box = lo[q] - lo[q + "_isolated"] if q in ("v_lat", "v_slip") else 0.0
-                    row["box"] = box
+                    row["box"] = box if q in ("v_lat", "v_slip") else None  # S, D: not modelled
                     row["inertia"] = hi[q] - lo[q] if len(res) > 1 else None
                     row["inertia_re"] = (res[-1], res[0]) if len(res) > 1 else None
                     # Grid-extrapolated raw value at the larger Re (the grid sequence's Re, 0.05
@@ -149,7 +149,10 @@ def write(table, ft, bem, a):
                   f"{fmt(r.get('inertia'), p)} | {r.get('grid', '—')} | "
                   f"{rel(r)} | "
                   f"{100 * r['tolerance']:.0f} % | {r['status']} |")
-    md += ["", "\\* not steady to the tolerance within t_end.", ""]
+    md += ["", "\\* not steady to the tolerance within t_end. Box ΔV: the box correction at the smallest Re "
+           "(predicts the change between boxes within 0.3–8 % for V_slip; for V_lat it leaves the box's "
+           "effect on the capsule's own S, ≈ 0.001–0.0015 γ̇a at h/a = 2 in the paper's box, "
+           "validation/results/ft_box). S₂₂, D: no box term is modelled.", ""]
     md += decomposition(table)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -172,10 +175,11 @@ def decomposition(table):
         raw = r["ft_raw"] + inertia  # at the larger Re
         grid = r.get("grid_share")
         total = raw - r["bem"]
-        rem = total - (grid or 0.0) - r["box"] - inertia
+        box = r["box"] or 0.0
+        rem = total - (grid or 0.0) - box - inertia
         p = 4 if r["quantity"] in ("S22", "D") else 5
         md.append(f"| {r['eps']} | {r['h']} | {LABEL[r['quantity']]} | {total:+.{p}f} | "
-                  f"{'not run' if grid is None else f'{grid:+.{p}f}'} | {r['box']:+.{p}f} | "
+                  f"{'not run' if grid is None else f'{grid:+.{p}f}'} | {fmt(r['box'], p)} | "
                   f"{'not run' if r.get('inertia') is None else f'{inertia:+.{p}f}'} | {rem:+.{p}f} |")
     return md
 

@@ -4,7 +4,8 @@
 # Re = 0.05 and 0.005 (the inertial split); the BEM (Stokes flow) at the mesh levels asked for.
 # Runs one after another and skips a folder that already holds diagnostics.h5.
 # Usage: validation/ft/acceptance_runs.sh OUTDIR [FT_CELLS] [BEM_LEVELS] [EPS] [RES]
-#   defaults "64, 64, 32", "3" (642 nodes; "3 4" adds 2562), "0.1 0.3 0.6", "0.05 0.005".
+#   defaults "64, 64, 32", "3" (642 nodes; "3 4" adds 2562), "0.1 0.3 0.6", "0.05 0.005";
+#   RES = none: BEM only.
 # Then: validation/ft/acceptance.py OUTDIR
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -13,6 +14,7 @@ cells=${2:-64, 64, 32}
 levels=${3:-3}
 eps_list=${4:-0.1 0.3 0.6}
 re_list=${5:-0.05 0.005}
+[ "$re_list" = none ] && re_list=""
 case=validation/cases/fig05_07_08_09_nh_capsule_eps_sweep.toml
 held=(--set run.mode=quasi-steady --set "run.heights=[1.5, 2.0, 3.0]" --set run.tolerance=0.001
       --set run.output_interval=0.1 --set run.snapshot_interval=0 --quiet --threads 1)
