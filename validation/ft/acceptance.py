@@ -154,6 +154,7 @@ def write(table, ft, bem, a):
            "effect on the capsule's own S, ≈ 0.001–0.0015 γ̇a at h/a = 2 in the paper's box, "
            "validation/results/ft_box). S₂₂, D: no box term is modelled.", ""]
     md += decomposition(table)
+    md += inertia(table)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "acceptance.md").write_text("\n".join(md) + "\n")
@@ -181,6 +182,26 @@ def decomposition(table):
         md.append(f"| {r['eps']} | {r['h']} | {LABEL[r['quantity']]} | {total:+.{p}f} | "
                   f"{'not run' if grid is None else f'{grid:+.{p}f}'} | {fmt(r['box'], p)} | "
                   f"{'not run' if r.get('inertia') is None else f'{inertia:+.{p}f}'} | {rem:+.{p}f} |")
+    return md
+
+
+def inertia(table):
+    """The inertial share V(Re_max) − V(Re_min) of V_lat and V_slip, and h²·δV_lat beside the
+    (a/h)² intercept 0.021 of (4.18), which the seed ascribed to inertia."""
+    md = ["", "## Inertial share (paper's box, run grid)", "",
+          "δV = V(Re_max) − V(Re_min). If the intercept 0.021 (a/h)² of (4.18) were inertial, h²·δV_lat "
+          "would be ≈ 0.021 at every h (times (Re_max − Re_min)/Re_max for the split).", "",
+          "| ε | h/a | Re | δV_lat | share of V_lat | h²·δV_lat | δV_slip | share of V_slip |",
+          "|---|---|---|---|---|---|---|---|"]
+    by = {(r["eps"], r["h"], r["quantity"]): r for r in table}
+    for (eps, h, q), r in by.items():
+        if q != "v_lat" or r.get("inertia") is None:
+            continue
+        s = by[(eps, h, "v_slip")]
+        hi_lat, hi_slip = r["ft_raw"] + r["inertia"], s["ft_raw"] + s["inertia"]
+        md.append(f"| {eps} | {h} | {r['inertia_re'][0]:g} vs {r['inertia_re'][1]:g} | {r['inertia']:+.5f} | "
+                  f"{100 * r['inertia'] / hi_lat:+.1f} % | {h * h * r['inertia']:+.4f} | {s['inertia']:+.5f} | "
+                  f"{100 * s['inertia'] / hi_slip:+.1f} % |")
     return md
 
 
