@@ -149,6 +149,7 @@ def write(table, ft, bem, a):
                   f"{fmt(r.get('inertia'), p)} | {r.get('grid', '—')} | "
                   f"{rel(r)} | "
                   f"{100 * r['tolerance']:.0f} % | {r['status']} |")
+    md += ["", "Summary (FT compared / BEM, FT − BEM relative, status):", ""] + summary(table)
     md += ["", "\\* not steady to the tolerance within t_end. Box ΔV: the box correction at the smallest Re "
            "(predicts the change between boxes within 0.3–8 % for V_slip; for V_lat it leaves the box's "
            "effect on the capsule's own S, ≈ 0.001–0.0015 γ̇a at h/a = 2 in the paper's box, "
@@ -160,6 +161,24 @@ def write(table, ft, bem, a):
     (out / "acceptance.md").write_text("\n".join(md) + "\n")
     (out / "acceptance.json").write_text(json.dumps(table, indent=1))
     print("\n".join(md))
+
+
+def summary(table):
+    """One line per (ε, h): FT / BEM for the four quantities (also pasted into validation/README.md)."""
+    by = {(r["eps"], r["h"], r["quantity"]): r for r in table}
+    md = ["| ε | h/a | V_lat FT / BEM | V_slip FT / BEM | S₂₂ FT / BEM | D FT / BEM |", "|---|---|---|---|---|---|"]
+    for eps in EPS:
+        for h in HEIGHTS:
+            cells = []
+            for q, p in (("v_lat", 5), ("v_slip", 5), ("S22", 3), ("D", 4)):
+                r = by[(eps, h, q)]
+                if "rel" not in r:
+                    cells.append("not run")
+                    continue
+                star = "" if r.get("ft_converged", 1) else "*"
+                cells.append(f"{r['ft']:.{p}f}{star} / {r['bem']:.{p}f} ({100 * r['rel']:+.0f} %, {r['status']})")
+            md.append(f"| {eps} | {h:g} | " + " | ".join(cells) + " |")
+    return md
 
 
 def decomposition(table):
@@ -180,7 +199,7 @@ def decomposition(table):
         rem = total - (grid or 0.0) - box - inertia
         p = 4 if r["quantity"] in ("S22", "D") else 5
         md.append(f"| {r['eps']} | {r['h']} | {LABEL[r['quantity']]} | {total:+.{p}f} | "
-                  f"{'not run' if grid is None else f'{grid:+.{p}f}'} | {fmt(r['box'], p)} | "
+                  f"{'not run' if grid is None else f'{grid:+.{p}f}'} | {'—' if r['box'] is None else f'{box:+.{p}f}'} | "
                   f"{'not run' if r.get('inertia') is None else f'{inertia:+.{p}f}'} | {rem:+.{p}f} |")
     return md
 
