@@ -30,22 +30,35 @@ def parts(path):
 
 
 def load(outdir, name):
+    """The /quasi_steady rows of a run; for a run stopped before it wrote them, the last sample
+    of each height's history (converged = 0)."""
     path = Path(outdir) / name / "diagnostics.h5"
-    f = h5py.File(path, "r")
-    q = f["quasi_steady"]
+    if path.exists() and "quasi_steady" in h5py.File(path, "r"):
+        f = h5py.File(path, "r")
+        q = f["quasi_steady"]
+        series = [(path, i, {k: q[k][i] for k in q}) for i in range(len(q["h"]))]
+    else:
+        series = []
+        for hist in sorted(Path(outdir, name).glob("h_*/diagnostics.h5")):
+            d = h5py.File(hist, "r")["diagnostics"]
+            series.append((hist, -1, dict(h=d["yc"][-1], converged=0, v_lat=d["vy"][-1], v_slip=d["v_slip"][-1],
+                                          D=d["D"][-1], S_mem=d["S_mem"][-1], S_vrat=d["S_vrat"][-1], t=d["t"][-1])))
+        f = h5py.File(series[0][0], "r")
     box = json.loads(f.attrs["fronttrack.domain"])
     cells = json.loads(f.attrs["fronttrack.cells"])
     rows = []
-    for i, p in enumerate(parts(path)):
-        S = q["S_mem"][i] + q["S_vrat"][i]
+    for file, i, q in series:
+        p = parts(file)[i]
+        S = q["S_mem"] + q["S_vrat"]
         rows.append(dict(run=name, box=box, cells=cells, Re=float(f.attrs["flow.reynolds"]),
-                         h=float(q["h"][i]), converged=int(q["converged"][i]),
-                         v_lat=float(q["v_lat"][i]), v_slip=float(q["v_slip"][i]), D=float(q["D"][i]),
-                         S12=float(S[0][1]), S22=float(S[1][1]), S11=float(S[0][0]),
-                         dV_slip=p["dV_slip"], dV_lat=p["dV_lat"], images_x=p["images_x"],
+                         h=float(q["h"]), converged=int(q["converged"]), v_lat=float(q["v_lat"]),
+                         v_slip=float(q["v_slip"]), D=float(q["D"]), S12=float(S[0][1]), S22=float(S[1][1]),
+                         S11=float(S[0][0]), dV_slip=p["dV_slip"], dV_lat=p["dV_lat"], images_x=p["images_x"],
                          top_mean=p["top_mean"], top_modes=p["top_modes"], images_y=p["images_y"],
-                         top_y=p["top_y"], v_slip_iso=float(q["v_slip_isolated"][i]),
-                         v_lat_iso=float(q["v_lat_isolated"][i])))
+                         top_y=p["top_y"], v_slip_iso=float(q["v_slip"]) - p["dV_slip"],
+                         v_lat_iso=float(q["v_lat"]) - p["dV_lat"]))
+        if "t" in q:
+            rows[-1]["stopped_at_t"] = float(q["t"])
     return rows
 
 
@@ -68,7 +81,8 @@ def main():
     lines = ["# Box correction against larger boxes", "",
              "Held front-tracking points (validation/ft/box_check.sh); S = S_mem + S_vrat of each run; "
              "ΔV: the box's share predicted by common/theory/box_correction (images + top mean + top modes); "
-             "iso = V − ΔV. Criterion: |predicted − measured| ≤ 20 % of |measured|.", "",
+             "iso = V − ΔV. Criterion: |predicted − measured| ≤ 20 % of |measured|. conv = 0: not steady "
+             "(a run stopped before its table: its last sample).", "",
              "| box (a) | cells | Re | h | conv | V_slip | V_lat | D | S₁₂ | S₂₂ | images_x | top_mean | top_modes "
              "| ΔV_slip | ΔV_lat | V_slip iso | V_lat iso |", "|" + "---|" * 17]
     for n in names:
