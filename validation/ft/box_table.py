@@ -33,7 +33,7 @@ def load(outdir, name):
     """The /quasi_steady rows of a run; for a run stopped before it wrote them, the last sample
     of each height's history (converged = 0)."""
     path = Path(outdir) / name / "diagnostics.h5"
-    if path.exists() and "quasi_steady" in h5py.File(path, "r"):
+    if path.exists() and len(h5py.File(path, "r").get("quasi_steady/h", [])) > 0:
         f = h5py.File(path, "r")
         q = f["quasi_steady"]
         series = [(path, i, {k: q[k][i] for k in q}) for i in range(len(q["h"]))]
