@@ -151,7 +151,7 @@ def write(table, ft, bem, a):
                   f"{100 * r['tolerance']:.0f} % | {r['status']} |")
     md += ["", "Summary (FT compared / BEM, FT − BEM relative, status):", ""] + summary(table)
     md += ["", "\\* not steady to the tolerance within t_end. Box ΔV: the box correction at the smallest Re "
-           "(predicts the change between boxes within 0.3–8 % for V_slip; for V_lat it leaves the box's "
+           "(predicts the change of V_slip between boxes up to 20 × 10 × 10 within 0.3–8 %, 23 % in the step to 20 × 20 × 20; for V_lat it leaves the box's "
            "effect on the capsule's own S, ≈ 0.001–0.0015 γ̇a at h/a = 2 in the paper's box, "
            "validation/results/ft_box). S₂₂, D: no box term is modelled.", ""]
     md += decomposition(table)
