@@ -43,7 +43,7 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
     write_identity(*out, id);
   });
   const StepGuard guard(d);
-  TankTreadingTracker tt(TankTreadingTracker::pick_marker(x, centroid(x, d.mesh().tri)));
+  HeldPeriod tt(c.run.turns, !c.is_drop(), x, centroid(x, d.mesh().tri));
   SteadinessMonitor monitor(c.run.tolerance);
   QuasiSteadyRow row;
   row.tank_treading_period = NAN;
@@ -59,18 +59,15 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
     const DiagnosticsSample s = make_sample(t, d.mesh(), e.x, e.F, e.u, d.particle().viscosity_ratio(),
                                             c.flow.shear_rate);
     hdf5_locked([&] { out->append(s); });
-    if (!c.is_drop()) tt.sample(t, e.x, Vec3(s.xc, s.yc, s.zc));
     row.h = s.yc, row.v_lat = s.vy, row.v_slip = s.v_slip, row.D = s.D, row.phi = s.phi;
     row.S_mem = s.S_mem;
     row.S_vrat = s.S_vrat;
     row.v_lat_isolated = s.vy, row.v_slip_isolated = s.v_slip;  // the BEM's problem is isolated
-    if (monitor.add(t, s.D, s.phi, s.vy, s.v_slip)) {
-      row.converged = true;
-      break;
-    }
+    const bool steady = !tt.steady() && monitor.add(t, s.D, s.phi, s.vy, s.v_slip);
+    if (tt.sample(t, e.x, Vec3(s.xc, s.yc, s.zc), steady)) break;
   }
-  // The tank-treading period needs at least one full turn; the last one is the most steady.
-  if (!tt.periods().empty()) row.tank_treading_period = tt.periods().back();
+  row.converged = tt.steady();
+  row.tank_treading_period = tt.period();  // run.turns: see HeldPeriod
   if (!quiet)
     std::fprintf(stderr, "h = %.3f: %s at t = %.2f, D = %.4f, V_lat = %.5f, V_slip = %.5f\n", h,
                  row.converged ? "steady" : "NOT steady", monitor.last_time(), row.D,

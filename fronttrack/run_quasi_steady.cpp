@@ -34,7 +34,7 @@ bool one_height(const Case& base, double h, const std::filesystem::path& dir, bo
   DiagnosticsWriter out(dir, c, "ftcapsule quasi-steady");
   out.add_extra_scalar("dt");
   out.add_extra_scalar("max_divergence");
-  TankTreadingTracker tt(TankTreadingTracker::pick_marker(s.X, centroid(s.X, s.mesh().tri)));
+  HeldPeriod tt(c.run.turns, !c.is_drop(), s.X, centroid(s.X, s.mesh().tri));
   SteadinessMonitor monitor(c.run.tolerance);
   row = QuasiSteadyRow{};
   row.tank_treading_period = NAN;
@@ -59,13 +59,10 @@ bool one_height(const Case& base, double h, const std::filesystem::path& dir, bo
       d.extras["dt"] = dt;
       d.extras["max_divergence"] = max_abs_divergence(s.flow().u);
       out.append(d);
-      if (!c.is_drop()) tt.sample(s.t, s.X, Vec3(d.xc, d.yc, d.zc));
       row.h = d.yc, row.v_lat = d.vy, row.v_slip = d.v_slip, row.D = d.D, row.phi = d.phi;
       row.S_mem = d.S_mem, row.S_vrat = d.S_vrat;
-      if (monitor.add(s.t, d.D, d.phi, d.vy, d.v_slip)) {
-        row.converged = true;
-        break;
-      }
+      const bool steady = !tt.steady() && monitor.add(s.t, d.D, d.phi, d.vy, d.v_slip);
+      if (tt.sample(s.t, s.X, Vec3(d.xc, d.yc, d.zc), steady)) break;
       next_sample = sample_time(++sample_k);
     }
     if (s.t >= c.run.t_end - eps_t) break;
@@ -84,7 +81,8 @@ bool one_height(const Case& base, double h, const std::filesystem::path& dir, bo
     progress.update(s.t, s.steps);
   }
   progress.finish();
-  if (!tt.periods().empty()) row.tank_treading_period = tt.periods().back();
+  row.converged = tt.steady();
+  row.tank_treading_period = tt.period();  // run.turns: see HeldPeriod
   // The isolated capsule: the box's share from the measured stresslet removed.
   const auto& L = c.fronttrack.domain;
   const theory::BoxCorrection bc =

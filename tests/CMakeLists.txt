@@ -67,6 +67,11 @@ endif()
 # python3 with numpy, matplotlib and h5py (scripts/setup.sh).
 find_program(CAPS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(CAPS_SNAKEMAKE snakemake)
+# The report's verdicts on synthetic analysis input (validation/report_sections/verdicts.py).
+if(CAPS_PYTHON3)
+  add_test(NAME Validation.verdicts
+           COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/verdicts_test.py)
+endif()
 if(CAPS_PYTHON3 AND CAPS_SNAKEMAKE AND TARGET caps_analyze AND TARGET bemcapsule AND TARGET ftcapsule)
   add_test(NAME Validation.smoke
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/smoke_suite.sh ${CAPS_PYTHON3} ${PROJECT_BINARY_DIR} ${CAPS_SNAKEMAKE})

@@ -24,44 +24,61 @@ class Resolution:
     ft_cells: str            # TOML array
     ft_domain: str           # TOML array
     bem_t: float             # quasi-steady: longest run at one height
+    bem_period_t: float      # the ε sweep's held heights, timing one tank-treading turn after
+                             # steadiness (run.turns = 1): ≥ t_steady + 1 period (≈ 20 at ε = 0.6)
     ft_t: float              # front-tracking release runs
+    ft_held_t: float         # front-tracking held heights: longest run at one height
+    ft_period_eps: tuple     # ε of the front-tracking held runs at h = 2 that time one turn
     ft_starts: tuple         # release heights h0 of the front-tracking sweeps
     transient_t: float       # the Figs. 2-4 release from h0 = 1.2
     eps: tuple               # capsule ε sweep (Figs. 5-9; must hold 0.6 for Fig. 4)
     ca: tuple                # drop Ca sweep (Figs. 6-8)
     heights: str             # quasi-steady heights, TOML array
-    lambdas: tuple           # λ ≠ 1 values (Figs. 10-11)
-    ft_lambda_runs: tuple    # (λ, h0) of the front-tracking λ ≠ 1 releases (None: all pairs)
+    lambdas: tuple           # λ ≠ 1 values (Figs. 10-11); with λ = 1 at least 5 for β
+    lambda_heights: str      # heights of the ε = 0.1 λ ≠ 1 runs (Fig. 10(c), (d))
+    ft_lambda_runs: tuple    # (λ, h) of the front-tracking λ ≠ 1 held points (None: all pairs)
+    ft_drop_heights: str     # heights of the front-tracking held drops
     beta_eps: tuple          # ε of the β(ε) points at h = 1.5 (Fig. 11(b))
     law_eps: tuple           # ε of the membrane-law comparison (Fig. 12)
     conv_bem_levels: tuple   # mesh convergence
     conv_ft_cells: tuple     # grid convergence (TOML arrays, on 10 × 10 × 5)
     t_min: float             # analysis: end of the release transient
     window: float            # analysis: averaging window at a crossing
+    fit_args: str = ""       # analysis: caps_analyze's fit rules (default: steady held points,
+                             # 4 heights spanning a factor 2, 5 λ)
 
 
 RESOLUTION = {
     "smoke": Resolution(
         bem_level=2, ft_level=2, ft_cells="[32, 20, 16]", ft_domain="[8.0, 5.0, 4.0]",
-        bem_t=3.0, ft_t=6.0, ft_starts=(1.25,), transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
-        heights="[1.5, 2.0, 3.0]", lambdas=(2.0, 4.0), ft_lambda_runs=((4.0, 1.25),),
+        bem_t=3.0, bem_period_t=3.0, ft_t=6.0, ft_held_t=2.0, ft_period_eps=(0.6,),
+        ft_starts=(1.25,), transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
+        heights="[1.5, 2.0, 3.0]", lambdas=(2.0, 4.0), lambda_heights="[1.5, 2.0, 3.0]",
+        ft_drop_heights="[1.5, 3.0]",
+        ft_lambda_runs=((4.0, 1.5),),
         beta_eps=(), law_eps=(0.3,),
         conv_bem_levels=(1, 2), conv_ft_cells=("[16, 16, 8]", "[24, 24, 12]"),
-        t_min=2.0, window=1.0),
+        t_min=2.0, window=1.0,
+        # Too short to be steady: the smoke suite checks the plumbing of the fits on every point.
+        fit_args="--fit-points all --fit-min-heights 3 --fit-min-lambdas 3"),
     "standard": Resolution(
         bem_level=3, ft_level=3, ft_cells="[64, 64, 32]", ft_domain="[10.0, 10.0, 5.0]",
-        bem_t=10.0, ft_t=25.0, ft_starts=(1.25, 2.25), transient_t=30.0, eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
-        ca=(0.05, 0.1, 0.2, 0.3), heights="[1.5, 2.0, 2.5, 3.0]", lambdas=(2.0, 3.0, 5.0),
-        ft_lambda_runs=((5.0, 1.25),),  # a λ ≠ 1 step costs ≈ 10 λ = 1 steps
-        beta_eps=(0.05, 0.3, 0.6), law_eps=(0.1, 0.3, 0.6),
+        bem_t=12.0, bem_period_t=35.0, ft_t=25.0, ft_held_t=12.0, ft_period_eps=(0.05, 0.1, 0.3, 0.6),
+        ft_starts=(1.25, 2.25), transient_t=50.0, eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
+        ca=(0.05, 0.1, 0.2, 0.3), heights="[1.5, 2.0, 2.5, 3.0]", lambdas=(0.5, 2.0, 3.0, 5.0),
+        lambda_heights="[1.5, 2.0, 3.0]", ft_drop_heights="[1.5, 3.0]",
+        ft_lambda_runs=(),  # a λ ≠ 1 step costs ≈ 25 λ = 1 steps: 16 core-minutes a point
+        beta_eps=(0.3, 0.6), law_eps=(0.1, 0.3, 0.6),
         conv_bem_levels=(2, 3), conv_ft_cells=("[32, 32, 16]", "[48, 48, 24]", "[64, 64, 32]"),
         t_min=4.0, window=2.5),
     "paper": Resolution(
         bem_level=4, ft_level=5, ft_cells="[96, 96, 48]", ft_domain="[10.0, 10.0, 5.0]",
-        bem_t=20.0, ft_t=50.0, ft_starts=(1.25, 2.25), transient_t=50.0,
+        bem_t=20.0, bem_period_t=40.0, ft_t=50.0, ft_held_t=20.0,
+        ft_period_eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.8), ft_starts=(1.25, 2.25), transient_t=50.0,
         eps=(0.05, 0.1, 0.15, 0.2, 0.3, 0.45, 0.6, 0.8), ca=(0.05, 0.1, 0.2, 0.3, 0.4),
         heights="[1.5, 1.75, 2.0, 2.5, 3.0, 3.5]", lambdas=(0.5, 2.0, 3.0, 5.0, 10.0),
-        ft_lambda_runs=None,
+        lambda_heights="[1.5, 1.75, 2.0, 2.5, 3.0, 3.5]",
+        ft_drop_heights="[1.5, 1.75, 2.0, 2.5, 3.0, 3.5]", ft_lambda_runs=None,
         beta_eps=(0.05, 0.2, 0.3, 0.45, 0.6), law_eps=(0.05, 0.1, 0.2, 0.3, 0.45, 0.6),
         conv_bem_levels=(3, 4, 5), conv_ft_cells=("[48, 48, 24]", "[64, 64, 32]", "[96, 96, 48]"),
         t_min=5.0, window=2.5),
@@ -113,16 +130,20 @@ def runs(suite):
     r = RESOLUTION[suite]
     bem = {"particle.mesh_level": r.bem_level, "run.t_end": _num(r.bem_t),
            "run.heights": r.heights}
-    # The front-tracking runs of the suites are releases (run.mode = "transient"); the analysis
-    # reads them where they pass the held heights.
+    # Front-tracking releases (run.mode = "transient", Figs. 3-4 only: the analysis reads them
+    # where they pass the held heights) and held heights (run.mode = "quasi-steady", the same
+    # hold and steadiness test as the BEM's, everywhere else).
     ft = {"particle.mesh_level": r.ft_level, "fronttrack.cells": r.ft_cells,
           "fronttrack.domain": r.ft_domain, "run.t_end": _num(r.ft_t), "run.mode": "transient"}
+    ft_held = {**ft, "run.mode": "quasi-steady", "run.t_end": _num(r.ft_held_t),
+               "run.heights": r.heights}
     out = []
 
-    # Figs. 2-4: NH capsule, ε = 0.6, released at h0 = 1.2 (and 1.5, 2.0 for Fig. 4).
+    # Figs. 2-4: NH capsule, ε = 0.6, released at h0 = 1.2 (and 1.5, 2.0 for Fig. 4). Snapshots
+    # every t' for Fig. 2's shapes (not committed: the report keeps their cross-sections).
     case = f"{CASES}/fig02_04_nh_eps0.6_h1.2.toml"
     out.append(Run("fig03_ft_h1.2", "fig03_04", case, "ftcapsule",
-                   {**ft, "run.t_end": _num(r.transient_t), "run.snapshot_interval": 0}))
+                   {**ft, "run.t_end": _num(r.transient_t), "run.snapshot_interval": 1}))
     for h0 in (1.5, 2.0):
         out.append(Run(f"fig04_ft_h{h0}", "fig03_04", case, "ftcapsule",
                        {**ft, "particle.h0": h0, "run.t_end": _num(r.transient_t / 2),
@@ -130,40 +151,49 @@ def runs(suite):
     for wall in ("true", "false"):
         out.append(Run(f"fig03_bem_{'wall' if wall == 'true' else 'free'}", "fig03_04", case,
                        "bemcapsule", {"particle.mesh_level": r.bem_level, "flow.wall": wall,
-                                      "run.t_end": _num(r.transient_t), "run.snapshot_interval": 0}))
+                                      "run.t_end": _num(r.transient_t),
+                                      "run.snapshot_interval": 1 if wall == "true" else 0}))
     # (Fig. 4's held BEM points at ε = 0.6 come from the ε sweep below.)
 
-    # Figs. 5, 7, 8, 9: NH capsule ε sweep at λ = 1.
+    # Figs. 5, 7, 8, 9: NH capsule ε sweep at λ = 1. The BEM heights run on after steadiness
+    # for one tank-treading turn (Fig. 5(b)); the unbounded run of the same physics gives D∞
+    # of D − D∞ ∝ (a/h)³ (Fig. 7(a)) and the unbounded period.
     case = f"{CASES}/fig05_07_08_09_nh_capsule_eps_sweep.toml"
+    period = {"run.turns": 1, "run.t_end": _num(r.bem_period_t)}
     for e in r.eps:
         out.append(Run(f"fig05_bem_eps{_num(e)}", "fig05_07_08_09", case, "bemcapsule",
-                       {**bem, "particle.capillary": e}))
-        for h0 in r.ft_starts:
-            out.append(Run(f"fig05_ft_eps{_num(e)}_h{_num(h0)}", "fig05_07_08_09", case,
-                           "ftcapsule", {**ft, "particle.capillary": e, "particle.h0": h0}))
+                       {**bem, **period, "particle.capillary": e}))
+        out.append(Run(f"fig05_bem_free_eps{_num(e)}", "fig05_07_08_09", case, "bemcapsule",
+                       {**bem, **period, "particle.capillary": e, "flow.wall": "false",
+                        "run.heights": "[10.0]"}))
+        out.append(Run(f"fig05_ft_eps{_num(e)}", "fig05_07_08_09", case, "ftcapsule",
+                       {**ft_held, "particle.capillary": e}))
+    for e in r.ft_period_eps:
+        out.append(Run(f"fig05_ft_period_eps{_num(e)}", "fig05_07_08_09", case, "ftcapsule",
+                       {**ft_held, **period, "particle.capillary": e, "run.heights": "[2.0]"}))
 
     # Figs. 6, 7(c) inset, 8(c): drop Ca sweep at λ = 1.
     case = f"{CASES}/fig06_07_08_drop_ca_sweep.toml"
     for c in r.ca:
         out.append(Run(f"fig06_bem_drop_ca{_num(c)}", "fig06_07_08", case, "bemcapsule",
                        {**bem, "particle.capillary": c}))
-        for h0 in r.ft_starts:
-            out.append(Run(f"fig06_ft_drop_ca{_num(c)}_h{_num(h0)}", "fig06_07_08", case,
-                           "ftcapsule", {**ft, "particle.capillary": c, "particle.h0": h0}))
+        out.append(Run(f"fig06_ft_drop_ca{_num(c)}", "fig06_07_08", case, "ftcapsule",
+                       {**ft_held, "particle.capillary": c, "run.heights": r.ft_drop_heights}))
 
-    # Figs. 10, 11: viscosity ratio. ε = 0.1 at every height (Fig. 10(c), (d)); ε = 0.3 and the
+    # Figs. 10, 11: viscosity ratio. ε = 0.1 at the λ heights (Fig. 10(c), (d)); ε = 0.3 and the
     # β(ε) points at h = 1.5 (Figs. 10(a), 11); a drop at Ca = 0.2, h = 1.5 (Fig. 10(b)).
     case = f"{CASES}/fig10_11_viscosity_ratio.toml"
     for lam in r.lambdas:
         L = _num(lam)
         out.append(Run(f"fig10_bem_eps0.1_lam{L}", "fig10_11", case, "bemcapsule",
-                       {**bem, "particle.capillary": 0.1, "particle.viscosity_ratio": lam}))
-        for h0 in r.ft_starts:
-            if r.ft_lambda_runs is not None and (lam, h0) not in r.ft_lambda_runs:
+                       {**bem, "run.heights": r.lambda_heights, "particle.capillary": 0.1,
+                        "particle.viscosity_ratio": lam}))
+        for h in _parse_array(r.lambda_heights):
+            if r.ft_lambda_runs is not None and (lam, h) not in r.ft_lambda_runs:
                 continue
-            out.append(Run(f"fig10_ft_eps0.1_lam{L}_h{_num(h0)}", "fig10_11", case, "ftcapsule",
-                           {**ft, "particle.capillary": 0.1, "particle.viscosity_ratio": lam,
-                            "particle.h0": h0}))
+            out.append(Run(f"fig10_ft_eps0.1_lam{L}_h{_num(h)}", "fig10_11", case, "ftcapsule",
+                           {**ft_held, "particle.capillary": 0.1, "particle.viscosity_ratio": lam,
+                            "run.heights": f"[{h}]"}))
         for e in sorted(set((0.3,) + tuple(r.beta_eps)) - {0.1}):
             out.append(Run(f"fig10_bem_eps{_num(e)}_lam{L}_h1.5", "fig10_11", case, "bemcapsule",
                            {**bem, "run.heights": "[1.5]", "particle.capillary": e,
@@ -195,7 +225,7 @@ def runs(suite):
                            {**bem, **law, **stiff, "run.heights": "[1.5]",
                             "particle.capillary": e}))
             out.append(Run(f"fig12_ft_{name}_eps{_num(e)}", "fig12", case, "ftcapsule",
-                           {**ft, **law, "particle.capillary": e}))
+                           {**ft_held, **law, "run.heights": "[1.5]", "particle.capillary": e}))
 
     # Mesh and grid convergence.
     case = f"{CASES}/convergence_nh_eps0.1.toml"
@@ -210,15 +240,20 @@ def runs(suite):
     return out
 
 
-# Rough single-thread cost per unit time t' (seconds), measured on the project's 2-core machine
-# with other jobs running: boundary elements per held height (or per transient run) by mesh
-# level (level 4 from validation/README.md; level 5 extrapolated); front tracking on the
-# 48 × 48 × 24 grid, scaled as cells^(4/3) (cells times steps; the paper grid at ≈ 14
-# core-seconds per t' fits).
-BEM_COST = {0: 0.005, 1: 0.02, 2: 0.13, 3: 1.6, 4: 44.0, 5: 1200.0}
-BEM_VISCOUS_FACTOR = 3.7   # λ ≠ 1: GMRES on the second-kind equation
-FT_COST_48 = 1.1
-FT_VISCOUS_FACTOR = 10.0   # λ ≠ 1: ≈ 20 conjugate-gradient iterations, three FFT solves each
+# Single-thread cost per unit time t' (seconds), measured on the project's 2-core machine with
+# other jobs running (the committed `standard` suite of 12 Dec, 2 jobs: run.json wall times):
+# boundary elements per held height (or per transient run) by mesh level, at ε ≥ BEM_EPS_STEP
+# (level 3: 36 s for the 4 heights of fig05_bem_eps0.6 ... 0.3, ≈ 1.1 s per t'; level 4 from
+# validation/README.md; level 5 extrapolated). Below BEM_EPS_STEP the automatic step
+# (∝ ε ℓ_min, capped at 0.02/γ̇) shrinks with ε: fig05_bem_eps0.05 took 2.4 s per t'. Front
+# tracking on the 48 × 48 × 24 grid, scaled as cells^(4/3) (cells times steps): the 64 × 64 × 32
+# releases took 40-55 s for 25 t'. λ ≠ 1: fig10_bem_eps0.3_lam2_h1.5 7.6 s per t' (× 7);
+# fig10_ft_eps0.1_lam5_h1.25 1036 s for 25 t' (× 25).
+BEM_COST = {0: 0.005, 1: 0.02, 2: 0.13, 3: 1.1, 4: 44.0, 5: 1200.0}
+BEM_EPS_STEP = 0.11
+BEM_VISCOUS_FACTOR = 7.0   # λ ≠ 1: GMRES on the second-kind equation
+FT_COST_48 = 1.0
+FT_VISCOUS_FACTOR = 25.0   # λ ≠ 1: ≈ 20 conjugate-gradient iterations, three FFT solves each
 
 
 # Peak resident memory of ftcapsule per grid cell, measured on 96 × 96 × 48 (136 MB at λ = 1,
@@ -254,12 +289,16 @@ def estimate_seconds(run, case_values):
     t_end = float(v.get("run.t_end", 50))
     level = int(v.get("particle.mesh_level", 5))
     lam = float(v.get("particle.viscosity_ratio", 1))
+    held = v.get("run.mode") == "quasi-steady"
+    n = len(_parse_array(v.get("run.heights", "[1.5]"))) if held else 1
     if run.solver == "bemcapsule":
-        n = len(_parse_array(v.get("run.heights", "[1.5]"))) if v.get("run.mode") == "quasi-steady" else 1
-        return n * t_end * BEM_COST[level] * (BEM_VISCOUS_FACTOR if lam != 1 else 1)
+        eps = float(v.get("particle.capillary", 0.3))
+        step = max(1.0, BEM_EPS_STEP / eps) if "bem.dt" not in v else 1.0
+        return (n * t_end * BEM_COST[level] * step
+                * (BEM_VISCOUS_FACTOR if lam != 1 else 1))
     cells = _parse_array(v.get("fronttrack.cells", "[96, 96, 48]"))
     ncell = cells[0] * cells[1] * cells[2]
-    return (t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** (4 / 3)
+    return (n * t_end * FT_COST_48 * (ncell / (48 * 48 * 24)) ** (4 / 3)
             * (FT_VISCOUS_FACTOR if lam != 1 else 1))
 
 

@@ -41,6 +41,28 @@ void TankTreadingTracker::sample(double t, const Points& x, const Vec3& centre) 
   t_prev_ = t;
 }
 
+HeldPeriod::HeldPeriod(int turns, bool capsule, const Points& x, const Vec3& centre)
+    : turns_(turns), capsule_(capsule), from_start_(TankTreadingTracker::pick_marker(x, centre)) {}
+
+bool HeldPeriod::sample(double t, const Points& x, const Vec3& centre, bool steady) {
+  if (capsule_) from_start_.sample(t, x, centre);
+  if (steady_) {
+    from_steady_.sample(t, x, centre);
+  } else if (steady) {
+    steady_ = true;
+    if (!capsule_ || turns_ == 0) return true;
+    from_steady_ = TankTreadingTracker(TankTreadingTracker::pick_marker(x, centre));
+    from_steady_.sample(t, x, centre);
+    return false;
+  }
+  return steady_ && static_cast<int>(from_steady_.periods().size()) >= turns_;
+}
+
+double HeldPeriod::period() const {
+  const auto& p = turns_ == 0 ? from_start_.periods() : from_steady_.periods();
+  return capsule_ && !p.empty() ? p.back() : std::nan("");
+}
+
 double TankTreadingTracker::revolutions() const {
   return (theta0_ - theta_) / (2 * std::numbers::pi);
 }

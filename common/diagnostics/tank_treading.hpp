@@ -28,4 +28,24 @@ class TankTreadingTracker {
   std::vector<double> periods_;
 };
 
+// The stop rule and the period of a held (quasi-steady) point, the same for both solvers. With
+// run.turns = 0 the point stops when the steadiness test is met, and its period is the last
+// full turn since t = 0 (the start from the sphere included; NaN before one turn). With
+// run.turns = n > 0 a capsule runs on after the test is met until n full turns, timed from that
+// moment with a marker picked then, are complete; its period is the last of them (NaN when
+// t_end comes first). Drops have no period and stop at steadiness.
+class HeldPeriod {
+ public:
+  HeldPeriod(int turns, bool capsule, const Points& x, const Vec3& centre);
+  // One sample; steady: the steadiness test is met at this sample. True: the point may stop.
+  bool sample(double t, const Points& x, const Vec3& centre, bool steady);
+  bool steady() const { return steady_; }
+  double period() const;
+
+ private:
+  int turns_;
+  bool capsule_, steady_ = false;
+  TankTreadingTracker from_start_, from_steady_;
+};
+
 }  // namespace caps

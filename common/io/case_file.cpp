@@ -89,6 +89,7 @@ void visit_keys(C& c, F&& f) {
   f("run", "mode", c.run.mode, Rule{.choices = kModes});
   f("run", "heights", c.run.heights, pos);
   f("run", "tolerance", c.run.tolerance, pos);
+  f("run", "turns", c.run.turns, Rule{.lo = 0, .hi = 10});
   f("run", "t_end", c.run.t_end, pos);
   f("run", "output_interval", c.run.output_interval, pos);
   f("run", "snapshot_interval", c.run.snapshot_interval, nonneg);

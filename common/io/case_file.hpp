@@ -69,6 +69,7 @@ struct RunParams {
   std::string mode = "transient";             // "transient" | "quasi-steady" (held heights)
   std::vector<double> heights{1.5, 2.0, 3.0};  // quasi-steady centre heights
   double tolerance = 1e-3;                    // quasi-steady steadiness tolerance, > 0
+  int turns = 0;  // quasi-steady capsule: full tank-treading turns to time after steadiness (0: stop)
   double t_end = 50.0;             // > 0
   double output_interval = 0.05;   // diagnostics sampling interval, > 0
   double snapshot_interval = 1.0;  // 0: no snapshots

@@ -140,3 +140,35 @@ TEST(TankTreading, RigidRotationGivesTwoPiOverOmega) {
   ASSERT_EQ(tt.periods().size(), 2u);
   for (double T : tt.periods()) EXPECT_NEAR(T, 4 * std::numbers::pi, 1e-9);
 }
+
+TEST(TankTreading, HeldPeriodTimesTurnsAfterSteadiness) {
+  // Rigid rotation at ω: with run.turns = 0 the point stops at the steady sample; with 1 it runs
+  // on for one full turn timed from that sample (period 2π/ω), and drops never time a turn.
+  const SurfaceMesh m = icosphere(2);
+  const Vec3 c(0, 2, 0);
+  const double omega = 0.5, dt = 0.01, t_steady = 3.0;
+  auto at = [&](double t) {
+    const Mat3 R = Eigen::AngleAxisd(-omega * t, Vec3::UnitZ()).toRotationMatrix();
+    Points y;
+    for (const auto& p : m.x) y.push_back(c + R * p);
+    return y;
+  };
+  for (int turns : {0, 1}) {
+    for (bool capsule : {true, false}) {
+      HeldPeriod hp(turns, capsule, at(0), c);
+      double t_stop = -1;
+      for (int k = 0; k <= 3000 && t_stop < 0; ++k) {
+        const double t = k * dt;
+        if (hp.sample(t, at(t), c, std::abs(t - t_steady) < 0.5 * dt)) t_stop = t;
+      }
+      EXPECT_TRUE(hp.steady());
+      if (turns == 0 || !capsule) {
+        EXPECT_NEAR(t_stop, t_steady, 1e-9);
+        EXPECT_TRUE(std::isnan(hp.period()));  // stopped before a full turn from t = 0
+      } else {
+        EXPECT_NEAR(hp.period(), 4 * std::numbers::pi, 1e-6);
+        EXPECT_NEAR(t_stop, t_steady + 4 * std::numbers::pi, 2 * dt);
+      }
+    }
+  }
+}

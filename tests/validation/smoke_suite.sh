@@ -33,10 +33,11 @@ for r in a["runs"]:
 if abs(a["options"]["stresslet_coefficient"] - 9 / (64 * math.pi)) > 1e-9:  # written with 10 digits
     fail.append("stresslet coefficient")
 # Boundary elements: a capsule or drop held above the wall migrates away from it, more slowly
-# the higher it is held; at λ = 1 the viscosity-ratio stresslet vanishes identically.
+# the higher it is held; at λ = 1 the viscosity-ratio stresslet vanishes identically. (Not the
+# unbounded runs, nor the front tracking: on the smoke grid its box is 5a tall.)
 for r in a["runs"]:
     pts = [p for p in r.get("points", []) if p["source"] == "quasi-steady"]
-    if not pts:
+    if not pts or r["params"]["solver"] != "bemcapsule" or not r["params"].get("wall", True):
         continue
     if any(not p["v_lat"] > 0 for p in pts):
         fail.append(f"{r['id']}: V_lat <= 0")

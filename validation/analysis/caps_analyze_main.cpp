@@ -64,6 +64,17 @@ Options parse_args(int argc, char** argv) {
       }
     } else if (a == "--exclude-from-fits") {
       o.exclude.insert(next());
+    } else if (a == "--fit-points") {
+      const std::string v = next();
+      if (v != "steady" && v != "all") throw BadInput("--fit-points: steady or all");
+      o.fit.steady_only = v == "steady";
+    } else if (a == "--fit-min-heights" || a == "--fit-min-lambdas") {
+      const double n = parse_number(next(), a);
+      if (!(n >= 2 && n == std::floor(n))) throw BadInput(a + ": an integer >= 2");
+      (a == "--fit-min-heights" ? o.fit.min_heights : o.fit.min_lambdas) = static_cast<std::size_t>(n);
+    } else if (a == "--fit-min-span") {
+      o.fit.min_span = parse_number(next(), a);
+      if (!(o.fit.min_span >= 1)) throw BadInput("--fit-min-span: >= 1");
     } else if (!a.empty() && a[0] == '-') {
       throw BadInput("unknown option " + a);
     } else if (!have_manifest) {
@@ -84,6 +95,10 @@ void write_options(Json& j, const Options& o) {
   std::string ex;
   for (const auto& f : o.exclude) ex += (ex.empty() ? "" : " ") + f;
   j.field("excluded_figures", ex);
+  j.key("fit_rules").begin_object();
+  j.field("steady_only", o.fit.steady_only).field("min_heights", o.fit.min_heights);
+  j.field("min_span", o.fit.min_span).field("min_lambdas", o.fit.min_lambdas);
+  j.end_object();
   j.field("stresslet_coefficient", theory::kStressletCoefficient);
   j.end_object();
 }
@@ -111,7 +126,7 @@ int analyze(const Options& o) {
   write_options(j, o);
   write_runs(j, runs);
   write_differences(j, runs);
-  write_fits(j, runs);
+  write_fits(j, runs, o.fit);
   write_theory_curves(j, runs);
   j.end_object();
   write_file(o.out, j.str());
@@ -129,7 +144,8 @@ int main(int argc, char** argv) {
     return analyze(parse_args(argc, argv));
   } catch (const BadInput& e) {
     std::fprintf(stderr, "caps_analyze: %s (usage: caps_analyze MANIFEST.tsv [--out FILE.json] "
-                         "[--t-min T] [--window W] [--heights h1,h2,...] [--exclude-from-fits FIGURE]...)\n", e.what());
+                         "[--t-min T] [--window W] [--heights h1,h2,...] [--exclude-from-fits FIGURE]... [--fit-points steady|all] [--fit-min-heights N] "
+                         "[--fit-min-span S] [--fit-min-lambdas N])\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "caps_analyze: %s\n", e.what());

@@ -66,6 +66,8 @@ bool crossing_point(const DiagnosticsSeries& d, double h, const CrossingOptions&
   const auto& vs = d.at("v_slip");
   const auto& D = d.at("D");
   const auto& phi = d.at("phi");
+  const bool axes = d.series.count("L") && d.series.count("B") && d.series.count("W");
+  double Lsum = 0, Bsum = 0, Wsum = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (t[i] < lo || t[i] > hi) continue;
     p.v_lat += vy[i];
@@ -74,6 +76,8 @@ bool crossing_point(const DiagnosticsSeries& d, double h, const CrossingOptions&
     p.phi += phi[i];
     p.S22_mem += d.S_mem[i](1, 1);
     p.S22_vrat += d.S_vrat[i](1, 1);
+    p.S += d.S_mem[i] + d.S_vrat[i];
+    if (axes) Lsum += d.at("L")[i], Bsum += d.at("B")[i], Wsum += d.at("W")[i];
     ++p.samples;
   }
   if (p.samples == 0) return false;
@@ -84,6 +88,8 @@ bool crossing_point(const DiagnosticsSeries& d, double h, const CrossingOptions&
   p.phi *= m;
   p.S22_mem *= m;
   p.S22_vrat *= m;
+  p.S *= m;
+  if (axes) p.L = Lsum * m, p.B = Bsum * m, p.W = Wsum * m;
   out = p;
   return true;
 }
@@ -92,7 +98,12 @@ std::vector<Point> quasi_steady_points(const DiagnosticsSeries& d, const std::fi
   std::vector<Point> out;
   if (!d.quasi_steady) return out;
   // Final (yc, S22_vrat) of every per-height history.
-  std::vector<std::pair<double, double>> vrat;
+  struct Height {
+    double yc, t_end;
+    Mat3 S_vrat;
+    double L, B, W;
+  };
+  std::vector<Height> vrat;
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const auto name = e.path().filename().string();
@@ -101,7 +112,8 @@ std::vector<Point> quasi_steady_points(const DiagnosticsSeries& d, const std::fi
     if (!std::filesystem::exists(file)) continue;
     const DiagnosticsSeries hd = read_diagnostics(file);
     if (hd.samples() == 0) continue;
-    vrat.emplace_back(hd.at("yc").back(), hd.S_vrat.back()(1, 1));
+    vrat.push_back({hd.at("yc").back(), hd.at("t").back(), hd.S_vrat.back(), hd.at("L").back(),
+                    hd.at("B").back(), hd.at("W").back()});
   }
   const QuasiSteadyTable& q = *d.quasi_steady;
   for (std::size_t i = 0; i < q.size(); ++i) {
@@ -113,12 +125,20 @@ std::vector<Point> quasi_steady_points(const DiagnosticsSeries& d, const std::fi
     p.phi = q.phi[i];
     p.S22_mem = q.S_mem[i](1, 1);
     p.tank_treading_period = q.tank_treading_period[i];
+    if (i < q.v_lat_isolated.size()) p.v_lat_isolated = q.v_lat_isolated[i];
+    if (i < q.v_slip_isolated.size()) p.v_slip_isolated = q.v_slip_isolated[i];
     p.converged = q.converged[i] != 0 ? 1 : 0;
     p.samples = 1;
     p.source = "quasi-steady";
     double best = 0.05;  // the held height drifts by far less than this
-    for (const auto& [yc, s] : vrat)
-      if (std::abs(yc - p.h) < best) best = std::abs(yc - p.h), p.S22_vrat = s;
+    Mat3 S_vrat = Mat3::Zero();
+    for (const Height& x : vrat)
+      if (std::abs(x.yc - p.h) < best) {
+        best = std::abs(x.yc - p.h);
+        S_vrat = x.S_vrat, p.t = x.t_end, p.L = x.L, p.B = x.B, p.W = x.W;
+      }
+    p.S22_vrat = S_vrat(1, 1);
+    p.S = q.S_mem[i] + S_vrat;
     out.push_back(p);
   }
   return out;

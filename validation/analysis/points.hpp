@@ -3,6 +3,7 @@
 // transient run (front tracking or BEM), window means taken where the centroid passes a height.
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,14 @@ CaseParams case_params(const DiagnosticsSeries& d, const std::string& source);
 struct Point {
   double h = 0, v_lat = 0, v_slip = 0, D = 0, phi = 0;
   double S22_mem = 0, S22_vrat = 0;
+  Mat3 S = Mat3::Zero();        // S_mem + S_vrat (units μγ̇a³)
+  double L = 1, B = 1, W = 1;   // semi-axes of the equivalent ellipsoid (4.2)–(4.4)
   double tank_treading_period;  // NaN when unknown
+  // Front tracking held rows: the box's share removed (theory::box_correction); NaN otherwise.
+  double v_lat_isolated = std::numeric_limits<double>::quiet_NaN();
+  double v_slip_isolated = std::numeric_limits<double>::quiet_NaN();
   int converged = -1;           // BEM steadiness test: 1 / 0; −1 for a window mean
-  double t = 0;                 // time of the last sample (table) or of the crossing (window)
+  double t = 0;                 // held time of the height (table) or time of the crossing (window)
   int samples = 0;              // samples averaged (window mean); 1 for a table row
   std::string source;           // "quasi-steady" or "crossing"
 };

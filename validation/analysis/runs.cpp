@@ -48,7 +48,8 @@ void load_runs(std::vector<Run>& runs, const Options& o) {
     }
     r.resolution = resolution_of(r.p);
     r.has_data = true;
-    r.pooled = !o.exclude.count(r.row.count("figure") ? r.row["figure"] : "");
+    // An unbounded run (flow.wall = false) is the D∞ of its physics, no point of a wall law.
+    r.pooled = !o.exclude.count(r.row.count("figure") ? r.row["figure"] : "") && r.p.c.flow.wall;
   }
 }
 
@@ -57,7 +58,7 @@ void add_crossing_points(std::vector<Run>& runs, const Options& o) {
     if (!r.has_data || r.d.quasi_steady) continue;
     std::vector<double> targets;
     for (const Run& q : runs)
-      if (q.has_data && q.d.quasi_steady && q.p.physics_key() == r.p.physics_key())
+      if (q.has_data && q.d.quasi_steady && q.p.c.flow.wall && q.p.physics_key() == r.p.physics_key())
         for (const Point& pt : q.points) targets.push_back(pt.h);
     // A default height within 0.02 of a held one would repeat it.
     for (double h : o.heights)

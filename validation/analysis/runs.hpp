@@ -18,11 +18,21 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Which points the fits take and how many (fits.cpp). The defaults are the report's rules; the
+// smoke suite, whose runs are too short to be steady, passes --fit-points all.
+struct FitRules {
+  bool steady_only = true;      // only held rows that met the steadiness test, of runs ended ok
+  std::size_t min_heights = 4;  // distinct heights of a power law or of the all-heights ε_cr
+  double min_span = 2.0;        // h_max / h_min of those heights
+  std::size_t min_lambdas = 5;  // distinct λ of a β fit
+};
+
 struct Options {
   std::filesystem::path manifest, out = "analysis.json";
   CrossingOptions crossing;
   std::vector<double> heights{1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0, 3.5};
   std::set<std::string> exclude;  // manifest figures kept out of the differences and the fits
+  FitRules fit;
 };
 
 struct Run {

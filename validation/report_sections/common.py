@@ -16,7 +16,44 @@ def line_theory(ax, x, y, label, style="k--"):
 
 
 def kind(run):
-    return "ft" if run["params"]["solver"] == "ftcapsule" else "bem"
+    return "ft" if run["params"]["solver"].startswith("ftcapsule") else "bem"
+
+
+def point_status(r, p):
+    """'steady' (a held row that met the steadiness test, run ok), 'unsteady', 'failed' (a run
+    that did not end ok) or 'release' (a window mean of a released run, Figs. 3-4)."""
+    if r.get("status", "ok") != "ok":
+        return "failed"
+    if p["source"] != "quasi-steady":
+        return "release"
+    return "steady" if p["converged"] == 1 else "unsteady"
+
+
+def draw(ax, rps, x, y, color, marker, label=None, line=True, ms=5, **kw):
+    """Held points (run, point): steady ones filled and joined by a line, not steady open,
+    from failed runs ×; one legend entry per call. x, y: functions of (run, point)."""
+    groups = {"steady": [], "unsteady": [], "failed": [], "release": []}
+    for r, p in rps:
+        xv, yv = x(r, p), y(r, p)
+        if xv is None or yv is None or not (math.isfinite(xv) and math.isfinite(yv)):
+            continue
+        groups[point_status(r, p)].append((xv, yv))
+    first = True
+    ls = kw.pop("ls", "-")
+    for st, pts in groups.items():
+        if not pts:
+            continue
+        pts.sort()
+        xs, ys = [q[0] for q in pts], [q[1] for q in pts]
+        lab = label if first else None
+        first = False
+        if st in ("steady", "release"):
+            ax.plot(xs, ys, marker=marker, color=color, ls=ls if line else "none", ms=ms,
+                    label=lab, **kw)
+        elif st == "unsteady":
+            ax.plot(xs, ys, marker=marker, color=color, ls="none", mfc="none", ms=ms, label=lab, **kw)
+        else:
+            ax.plot(xs, ys, marker="x", color=color, ls="none", ms=ms + 1, label=lab, **kw)
 
 
 def short_res(run):
@@ -41,10 +78,24 @@ def at15(p):
 
 
 def nh_by_height(rep):
-    """NH capsule points at λ = 1 as [((kind, h), [(ε, point) sorted by ε])], sorted."""
+    """NH capsule held points at λ = 1 as [((kind, h), [(run, point) sorted by ε])], sorted."""
     byh = {}
     for r, p in rep.points(rep.nh1):
-        byh.setdefault((kind(r), round(p["h"], 3)), []).append((r["params"]["capillary"], p))
+        byh.setdefault((kind(r), round(p["h"], 3)), []).append((r, p))
     for lst in byh.values():
-        lst.sort(key=lambda t: t[0])
+        lst.sort(key=lambda t: t[0]["params"]["capillary"])
     return sorted(byh.items())
+
+
+def eps(r, p):
+    return r["params"]["capillary"]
+
+
+def field(name, scale=1.0):
+    return lambda r, p: None if p.get(name) is None else p[name] * scale
+
+
+def seed_note(ax, text, xy=(0.02, 0.97)):
+    """The seed's stated number on a figure."""
+    ax.text(*xy, text, transform=ax.transAxes, va="top", fontsize=8,
+            bbox=dict(boxstyle="round", fc="#fff6d5", ec="#c9a227", lw=0.6))

@@ -6,10 +6,11 @@ from report_sections.common import kind
 
 def ft_vs_bem(rep):
     """Front tracking − boundary elements at matched physics and h (caps_analyze's differences)."""
-    rep.section("Front tracking against boundary elements at matched (type, law, ε, λ, h)")
-    rep.add("p", "FT: window mean where the released capsule passes the BEM's held height; BEM: "
-                 "quasi-steady value at that height. The methods differ in more than the numerics: "
-                 "FT has Re = 0.05, a top wall at y = L_y and periodic images in x and z.")
+    rep.section("Front tracking against boundary elements at matched (type, law, ε, λ, h)", "ftbem")
+    rep.add("p", "FT: held point (or, for the Figs. 3-4 releases, the window mean where the capsule "
+                 "passes the BEM's held height); BEM: held point at that height. The methods differ "
+                 "in more than the numerics: FT has Re = 0.05, a top wall at y = L_y and periodic "
+                 "images in x and z (the raw FT values here; the verdicts use the box-corrected ones).")
     rows = []
     for d in rep.a["differences"]:
         rows.append([d["physics"], d["h"], d["bem_run"], d["ft_run"], d["D"]["bem"], d["D"]["ft"],
@@ -22,7 +23,7 @@ def ft_vs_bem(rep):
 
 def convergence(rep):
     """The BEM mesh study (held points) and the FT grid study (final samples)."""
-    rep.section("Mesh and grid convergence")
+    rep.section("Mesh and grid convergence", "convergence")
     rows = []
     for r, p in rep.points(lambda r: r.get("figure") == "convergence" and kind(r) == "bem"):
         rows.append([r["params"]["resolution"], p["h"], p["D"], p["v_lat"], p["v_slip"],

@@ -3,13 +3,13 @@ import math
 
 import matplotlib.pyplot as plt
 
-from report_sections.common import LABEL, fmt, kind, legend, line_theory, short_res
+from report_sections.common import LABEL, draw, fmt, kind, legend, line_theory, seed_note, short_res
 
 
 def suite(rep):
     """The suite's counts and wall time, and one row per run."""
     a, s = rep.a, rep.suite
-    rep.section("Suite")
+    rep.section("Suite and runs", "suite")
     full = s.get("full_wall_s")
     rep.add("p", f"Suite '{s['suite']}': {sum(s['counts'].values())} runs "
                  f"({', '.join(f'{v} {k}' for k, v in sorted(s['counts'].items()))}), "
@@ -37,61 +37,79 @@ def suite(rep):
 
 
 def _fig03(rep, tr):
-    fig, ax = plt.subplots(1, 5, figsize=(20, 4))
+    fig, ax = plt.subplots(2, 2, figsize=(11, 7.5))
+    ax = ax.ravel()
     for i, r in enumerate(tr):
         sr = r["series"]
         c = f"C{i % 10}"
         lab = f"{LABEL[kind(r)]} {r['id']}"
         ax[0].plot(sr["t"], sr["D"], color=c, label=lab)
-        ax[1].plot(sr["t"], [math.degrees(v) for v in sr["phi"]], color=c, label=lab)
-        ax[2].plot(sr["t"], sr["vy"], color=c, label="V_lat " + lab)
-        ax[2].plot(sr["t"], sr["v_slip"], ":", color=c, label="V_slip " + lab)
-        ax[3].plot(sr["t"], sr["xc"], color=c, label=lab)
-        ax[4].plot(sr["t"], sr["yc"], color=c, label=lab)
-    ax[0].set(xlabel="t'", ylabel="D", title="(a) deformation")
-    ax[1].set(xlabel="t'", ylabel="φ (deg)", title="(a) inclination")
-    ax[2].set(xlabel="t'", ylabel="V/γ̇a", title="(b) V_lat (solid), V_slip (dotted)")
-    ax[3].set(xlabel="t'", ylabel="x_c/a", title="(b, inset) x_c")
-    ax[4].set(xlabel="t'", ylabel="y_c/a", title="(b, inset) y_c")
-    legend(ax[0], fontsize=6)
-    rep.save(fig, "fig03.png", "Fig. 3: D, V_lat, V_slip and y_c against time (BEM 'free': "
-                               "unbounded shear).")
+        ax[1].plot(sr["t"], [math.degrees(v) for v in sr["phi"]], color=c)
+        if r["params"].get("wall", True):
+            ax[2].plot(sr["t"], sr["vy"], color=c)
+            ax[2].plot(sr["t"], sr["v_slip"], ":", color=c)
+            ax[3].plot(sr["t"], sr["yc"], color=c)
+    ax[0].set(xlabel="t′", ylabel="D", title="(a) deformation")
+    ax[1].set(xlabel="t′", ylabel="φ (deg)", title="(a) inclination")
+    ax[2].set(xlabel="t′", ylabel="V/γ̇a", title="(b) V_lat (solid), V_slip (dotted)")
+    ax[3].set(xlabel="t′", ylabel="y_c/a", title="(b, inset) y_c")
+    ax[3].plot([50], [3.0], "k*", ms=10)
+    seed_note(ax[3], "seed: h/a ≈ 3.0 at t′ = 50 (★)", (0.35, 0.12))
+    seed_note(ax[2], "seed: V_slip ≈ 2 V_lat", (0.45, 0.95))
+    legend(ax[0], loc="lower right")
+    rep.save(fig, "fig03.png", "Fig. 3: D, φ, V_lat, V_slip and y_c against time for the releases "
+                               "from h0/a = 1.2 ('free': unbounded shear; '_paper': the committed "
+                               "96 × 96 × 48 front tracking).")
 
 
 def _fig04(rep, tr):
     th = rep.a["theory"]
-    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for r in tr:
         sr = r["series"]
-        if r["params"]["h0"] and r["params"].get("type") == "capsule" and "free" not in r["id"]:
-            lab = f"{LABEL[kind(r)]} h0 = {r['params']['h0']:g} ({short_res(r)})"
-            ax[0].plot(sr["yc"], sr["vy"], label=lab)
-            ax[1].plot(sr["yc"], sr["D"], label=lab)
-    for r, p in rep.points(lambda r: rep.nh1(r) and r["params"]["capillary"] == 0.6 and kind(r) == "bem",
-                           lambda p: p["source"] == "quasi-steady"):
-        ax[0].plot(p["h"], p["v_lat"], "ks", ms=5)
-        ax[1].plot(p["h"], p["D"], "ks", ms=5)
+        if r["params"]["h0"] and r["params"].get("type") == "capsule" and r["params"].get("wall", True):
+            lab = f"{LABEL[kind(r)]} release h0 = {r['params']['h0']:g} ({short_res(r)})"
+            ax[0].plot(sr["yc"], sr["vy"], lw=1, label=lab)
+            ax[1].plot(sr["yc"], sr["D"], lw=1)
+    for k, mk in (("bem", "s"), ("ft", "D")):
+        rps = list(rep.points(lambda r: rep.nh1(r) and r["params"]["capillary"] == 0.6 and kind(r) == k))
+        col = "k" if k == "bem" else "tab:red"
+        draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_lat"], col, mk, f"{LABEL[k]} held", line=False, ms=6)
+        draw(ax[1], rps, lambda r, p: p["h"], lambda r, p: p["D"], col, mk, line=False, ms=6)
     for c in th["vs_h"]:
         if c["type"] == "capsule" and c["capillary"] == 0.6 and c["lambda"] == 1:
             line_theory(ax[0], th["h"], c["v_correlation_0.15"], "(4.18), ε_cr = 0.15, intercept 0")
-    ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="Fig. 4: V_lat(h); squares: BEM held")
+            break
+    ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="Fig. 4: V_lat(h) of releases and held points")
     ax[1].set(xlabel="h/a", ylabel="D", title="Fig. 4 inset: D(h)")
-    legend(ax[0], fontsize=7)
-    legend(ax[1], fontsize=7)
-    rep.save(fig, "fig04.png", "Fig. 4: migration velocity and deformation against height "
-                               "for several starts.")
+    seed_note(ax[0], "seed: after the transient all starts\nfollow one curve", (0.45, 0.97))
+    legend(ax[0], loc="lower left")
+    rep.save(fig, "fig04.png", "Fig. 4: migration velocity and deformation against height for "
+                               "several starts, with the held points (filled: steady; open: not "
+                               "steady).")
+
+
+def _releases(rep):
+    return [r for r in rep.runs if r.get("figure") == "fig03_04" and r["series"].get("t")
+            and r["summary"]["samples"] > 1]
 
 
 def transient(rep):
-    """Figs. 3 and 4: the histories of the releases and V_lat(h), D(h), with their summaries."""
-    rep.section("Figs. 3 and 4: release at h0 = 1.2a (NH, ε = 0.6, λ = 1)")
-    tr = [r for r in rep.runs if r.get("figure") == "fig03_04" and r["series"].get("t")
-          and r["summary"]["samples"] > 1]
+    """Figs. 3 and 4: the histories of the releases and V_lat(h), D(h)."""
+    rep.section("Fig. 3: release at h0 = 1.2a (NH, ε = 0.6, λ = 1)", "fig03")
+    tr = _releases(rep)
     if not tr:
         rep.add("p", "No transient runs in this suite.")
         return
-    _fig03(rep, tr)
+    _fig03(rep, [r for r in tr if abs(r["params"]["h0"] - 1.2) < 1e-9])
+    rep.section("Fig. 4: starts at h0/a = 1.2, 1.5, 2.0 and the held points", "fig04")
     _fig04(rep, tr)
+
+
+def transient_table(rep):
+    """The summaries of the releases."""
+    tr = _releases(rep)
+    rep.section("Releases: summaries", "releases")
     rows = [[r["id"], r["summary"].get("t_end"), r["summary"].get("h_end"),
              r["summary"].get("v_lat_peak"), r["summary"].get("t_peak"),
              r["summary"].get("h_peak"), r["summary"].get("slip_over_lateral_after_t10"),

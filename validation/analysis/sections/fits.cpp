@@ -1,5 +1,8 @@
-// "fits": GSL least squares (fit.hpp) over the pooled points: V_lat ∝ (a/h)ⁿ and D ∝ (a/h)ᵐ,
-// ε_cr of (4.18), β of (4.19).
+// "fits": GSL least squares (fit.hpp) over the pooled steady held points (converged = 1; release
+// crossings, unsteady rows and failed runs are left out): V_lat, V_slip ∝ (a/h)ⁿ, D ∝ (a/h)ᵐ and
+// D − D∞ ∝ (a/h)ᵐ with D∞ from the unbounded run of the same physics, each from at least
+// FitRules::min_heights heights spanning a factor min_span in h; ε_cr of (4.18); β of (4.19) from
+// at least min_lambdas viscosity ratios (runs.hpp).
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -17,7 +20,31 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+FitRules rules_;  // set by write_fits for the one analysis of a process
+
 bool finite_positive(double v) { return std::isfinite(v) && v > 0; }
+
+// A point a fit may use: a held row that met the steadiness test, of a run that ended ok.
+bool steady(const Run& r, const Point& pt) {
+  const auto st = r.row.find("status");
+  if (!rules_.steady_only) return true;
+  return pt.converged == 1 && (st == r.row.end() || st->second == "ok");
+}
+
+bool spans(const std::set<double>& hs) {
+  return hs.size() >= rules_.min_heights && *hs.rbegin() >= rules_.min_span * *hs.begin() - 1e-9;
+}
+
+// D∞: the steady point of the unbounded run (flow.wall = false) with the same solver, physics
+// and resolution; NaN when there is none.
+double unbounded_D(const std::vector<Run>& runs, const Run& like) {
+  for (const Run& u : runs)
+    if (u.has_data && !u.p.c.flow.wall && u.kind() == like.kind() &&
+        u.p.physics_key() == like.p.physics_key() && u.resolution == like.resolution)
+      for (const Point& pt : u.points)
+        if (pt.converged == 1 || !rules_.steady_only) return pt.D;
+  return kNaN;
+}
 
 std::string g4(double v) {
   char b[32];
@@ -37,26 +64,29 @@ void write_fit(Json& j, const FitResult& f, const std::vector<std::string>& name
   j.end_object();
 }
 
-// V_lat = c(a/h)ⁿ and D = c(a/h)ᵐ per group (one solver, physics and resolution), where a group
-// has at least 3 heights.
+// V_lat, V_slip, D, D − D∞ = c(a/h)ⁿ per group (one solver, physics and resolution), where the
+// group's steady points span enough heights.
 void write_power_laws(Json& j, const std::vector<Run>& runs) {
   std::map<std::string, std::vector<std::pair<const Run*, const Point*>>> groups;
   for (const Run& r : runs)
     if (r.pooled)
-      for (const Point& pt : r.points) groups[r.group()].emplace_back(&r, &pt);
+      for (const Point& pt : r.points)
+        if (steady(r, pt)) groups[r.group()].emplace_back(&r, &pt);
   j.key("power_laws").begin_array();
   for (const auto& [g, pts] : groups) {
-    for (const char* what : {"v_lat", "D"}) {
+    const double D_inf = unbounded_D(runs, *pts.front().first);
+    for (const std::string what : {"v_lat", "v_slip", "D", "D_minus_D_inf"}) {
       std::vector<double> x, y;
       std::set<double> hs;
       for (const auto& [r, pt] : pts) {
-        const double v = std::string(what) == "D" ? pt->D : pt->v_lat;
+        const double v = what == "D" ? pt->D : what == "v_slip" ? pt->v_slip
+                         : what == "D_minus_D_inf" ? pt->D - D_inf : pt->v_lat;
         if (!finite_positive(v)) continue;
         x.push_back(1.0 / pt->h);
         y.push_back(v);
         hs.insert(pt->h);
       }
-      if (hs.size() < 3 || x.size() < 3) continue;
+      if (!spans(hs)) continue;
       const Run& r0 = *pts.front().first;
       const ParticleParams& q = r0.p.c.particle;
       const FitResult f = fit_power_law(x, y);
@@ -65,6 +95,8 @@ void write_power_laws(Json& j, const std::vector<Run>& runs) {
       j.field("type", q.type).field("law", q.law).field("capillary", q.capillary);
       j.field("lambda", q.viscosity_ratio).field("resolution", r0.resolution);
       j.field("points", x.size()).field("h_min", *hs.begin()).field("h_max", *hs.rbegin());
+      j.field("h", std::vector<double>(hs.begin(), hs.end())).field("x", x).field("y", y);
+      if (what == "D_minus_D_inf") j.field("D_inf", D_inf);
       j.key("fit");
       write_fit(j, f, {"prefactor", "exponent"});
       j.end_object();
@@ -83,7 +115,7 @@ void write_critical_capillary(Json& j, const std::vector<Run>& runs) {
     if (r.has_data && r.pooled && q.type == "capsule" && q.law == "neo-hookean" &&
         q.viscosity_ratio == 1.0)
       for (const Point& pt : r.points)
-        if (std::isfinite(pt.v_lat)) {
+        if (std::isfinite(pt.v_lat) && steady(r, pt)) {
           const std::string key = r.kind() + " | " + r.resolution;
           corr[key].push_back(&pt);
           corr_eps[key].push_back(q.capillary);
@@ -95,8 +127,9 @@ void write_critical_capillary(Json& j, const std::vector<Run>& runs) {
     for (std::size_t i = 0; i < pts.size(); ++i) by_h[std::round(pts[i]->h * 1e6) / 1e6].push_back(i);
     std::vector<std::pair<std::string, std::vector<std::size_t>>> sets;
     std::vector<std::size_t> all(pts.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    sets.emplace_back("all", all);
+    std::set<double> all_h;
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i, all_h.insert(std::round(pts[i]->h * 1e6) / 1e6);
+    if (spans(all_h)) sets.emplace_back("all", all);
     for (const auto& [h, idx] : by_h) sets.emplace_back(g4(h), idx);
     for (const auto& [hname, idx] : sets) {
       std::vector<double> e, h, v;
@@ -107,8 +140,10 @@ void write_critical_capillary(Json& j, const std::vector<Run>& runs) {
         v.push_back(pts[i]->v_lat);
         distinct.insert(corr_eps.at(key)[i]);
       }
+      // A height's own fit needs points on both sides of ε_cr: at least 5 capillary numbers.
+      const std::size_t need = hname == "all" ? 3u : 5u;
       for (bool free_b : {false, true}) {
-        if (distinct.size() < 3 || v.size() < (free_b ? 4u : 3u)) continue;
+        if (distinct.size() < need || v.size() < (free_b ? 4u : 3u)) continue;
         const FitResult f = fit_critical_capillary(e, h, v, free_b, 0.0);
         j.begin_object().field("set", key).field("heights", hname).field("points", v.size());
         j.field("capillaries", std::vector<double>(distinct.begin(), distinct.end()));
@@ -136,13 +171,14 @@ void write_critical_capillary(Json& j, const std::vector<Run>& runs) {
   j.end_array();
 }
 
-// β of (4.19): same solver, resolution, type, law, capillary and h, at least 3 values of λ.
+// β of (4.19): same solver, resolution, type, law, capillary and h, steady points at at least
+// min_lambdas values of λ.
 void write_viscosity_ratio(Json& j, const std::vector<Run>& runs) {
   std::map<std::string, std::vector<std::pair<double, double>>> beta_sets;
   std::map<std::string, std::pair<const Run*, double>> beta_info;
   for (const Run& r : runs)
     for (const Point& pt : r.points) {
-      if (!r.pooled || !finite_positive(pt.v_lat)) continue;
+      if (!r.pooled || !finite_positive(pt.v_lat) || !steady(r, pt)) continue;
       CaseParams q = r.p;
       q.c.particle.viscosity_ratio = 1.0;
       const std::string key =
@@ -155,7 +191,7 @@ void write_viscosity_ratio(Json& j, const std::vector<Run>& runs) {
     std::set<double> ls;
     std::vector<double> l, v;
     for (const auto& [a, b] : lv) l.push_back(a), v.push_back(b), ls.insert(a);
-    if (ls.size() < 3) continue;
+    if (ls.size() < rules_.min_lambdas) continue;
     const Run& r0 = *beta_info[key].first;
     const ParticleParams& q = r0.p.c.particle;
     const FitResult f = fit_viscosity_ratio(l, v);
@@ -177,7 +213,8 @@ void write_viscosity_ratio(Json& j, const std::vector<Run>& runs) {
 
 }  // namespace
 
-void write_fits(Json& j, const std::vector<Run>& runs) {
+void write_fits(Json& j, const std::vector<Run>& runs, const FitRules& rules) {
+  rules_ = rules;
   j.key("fits").begin_object();
   write_power_laws(j, runs);
   write_critical_capillary(j, runs);

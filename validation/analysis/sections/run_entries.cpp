@@ -2,8 +2,10 @@
 #include <algorithm>
 #include <limits>
 
+#include "finite_size.hpp"
 #include "sections.hpp"
 #include "theory/point_theory.hpp"
+#include "theory/theory.hpp"
 
 namespace caps::analysis {
 
@@ -22,6 +24,7 @@ void write_params(Json& j, const Run& r) {
   j.field("law_label", q.type == "drop" ? std::string("drop") : law_label(q.law, q.law_parameters));
   j.field("capillary", q.capillary);
   j.field("lambda", q.viscosity_ratio).field("h0", q.h0).field("reynolds", p.c.flow.reynolds);
+  j.field("wall", p.c.flow.wall).field("mode", p.c.run.mode).field("turns", p.c.run.turns);
   j.field("mesh_level", q.mesh_level).field("cells", case_text(p.c, "fronttrack.cells"));
   j.field("domain", case_text(p.c, "fronttrack.domain"));
   j.field("physics", p.physics_key()).field("resolution", r.resolution);
@@ -80,10 +83,15 @@ void write_point(Json& j, const Point& pt, const ParticleParams& p) {
   j.field("h", h).field("v_lat", pt.v_lat).field("v_slip", pt.v_slip).field("D", pt.D);
   j.field("phi", pt.phi).field("S22_mem", pt.S22_mem).field("S22_vrat", pt.S22_vrat);
   j.field("S22", S22).field("tank_treading_period", pt.tank_treading_period);
+  j.field("v_lat_isolated", pt.v_lat_isolated).field("v_slip_isolated", pt.v_slip_isolated);
   j.field("converged", pt.converged).field("t", pt.t).field("samples", pt.samples);
   j.field("source", pt.source);
   j.field("v_stresslet", th.v_stresslet).field("v_lat_over_stresslet", pt.v_lat / th.v_stresslet);
   j.field("S22_a_over_h2", S22 / (h * h));
+  j.field("L", pt.L).field("B", pt.B).field("W", pt.W);
+  // (4.17) at finite size: the image flow averaged over the equivalent ellipsoid (finite_size.hpp).
+  const FiniteSizeDrift fs = image_drift_over_volume(pt.S, h, pt.L, pt.B, pt.W, pt.phi);
+  j.field("v_image_centre", fs.centre).field("v_image_volume", fs.volume);
   if (p.type == "drop") {
     j.field("D_taylor", th.D_taylor).field("D_shapira_haber", th.D_shapira_haber);
     j.field("v_chan_leal", th.v_chan_leal).field("v_chan_leal_own_D", th.v_chan_leal_own_D);
@@ -92,6 +100,8 @@ void write_point(Json& j, const Point& pt, const ParticleParams& p) {
     j.field("D_small_deformation", th.D_small_deformation);
     j.field("v_correlation_stokes", th.v_correlation_stokes);
     j.field("v_correlation_paper", th.v_correlation_paper);
+    // (4.18) at the lower limit ε_cr = 0.125, the a-priori choice of the paper's §4.5.
+    j.field("v_correlation_lower", theory::capsule_lateral_velocity(p.capillary, h, 0.125));
   }
   j.end_object();
 }

@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""The report's verdicts (validation/report_sections/verdicts.py) on synthetic analysis input:
+a value inside its tolerance holds, outside it does not, and too few steady points (or points
+that are not steady) make the claim not testable. Run by ctest (Validation.verdicts)."""
+import copy
+import os
+import sys
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+sys.path.insert(0, os.path.join(ROOT, "validation"))
+from report_sections import verdicts as V  # noqa: E402
+
+CLAIMS = V.load_claims(os.path.join(ROOT, "validation", "verdicts.toml"))
+fail = []
+
+
+def check(what, got, want):
+    if got != want:
+        fail.append(f"{what}: {got!r}, expected {want!r}")
+
+
+def run(solver, eps, points, rid=None, status="ok", law="neo-hookean", label="NH"):
+    return {"id": rid or f"{solver}_eps{eps}", "figure": "fig05_07_08_09", "status": status,
+            "has_data": True,
+            "params": {"solver": "bemcapsule quasi-steady" if solver == "bem" else "ftcapsule quasi-steady",
+                       "type": "capsule", "law": law, "law_label": label, "capillary": eps,
+                       "lambda": 1, "h0": 1.25, "wall": True, "mode": "quasi-steady"},
+            "points": points}
+
+
+def point(h, v, vs, converged=1, **kw):
+    p = {"h": h, "v_lat": v, "v_slip": vs, "D": 0.3, "converged": converged, "source": "quasi-steady",
+         "v_stresslet": v, "tank_treading_period": float("nan"), "v_lat_isolated": float("nan"),
+         "v_slip_isolated": float("nan")}
+    p.update(kw)
+    return p
+
+
+def power_fit(solver, eps, quantity, exponent):
+    return {"solver": solver, "quantity": quantity, "type": "capsule", "law": "neo-hookean",
+            "lambda": 1, "capillary": eps, "points": 4,
+            "fit": {"converged": True, "exponent": {"value": exponent, "ci95": 0.05}}}
+
+
+def analysis(runs, power_laws=()):
+    return {"runs": runs, "fits": {"power_laws": list(power_laws), "critical_capillary": [],
+                                   "viscosity_ratio": []}}
+
+
+def verdict(a, key, solver):
+    return V.CLAIMS[key](a, CLAIMS[key], solver)["verdict"]
+
+
+# Exponent claims: V_lat ∝ (a/h)² at ε ≤ 0.1, tolerance from verdicts.toml.
+tol = CLAIMS["vlat_exponent_small"]["tol"]
+heights = [1.5, 2.0, 2.5, 3.0]
+r = run("bem", 0.1, [point(h, 0.02 / h ** 2, 0.05 / h ** 2) for h in heights])
+check("exponent 2 holds", verdict(analysis([r], [power_fit("bem", 0.1, "v_lat", 2.0)]), "vlat_exponent_small", "bem"), V.HOLDS)
+check("exponent inside tol holds",
+      verdict(analysis([r], [power_fit("bem", 0.1, "v_lat", 2.0 + 0.9 * tol)]), "vlat_exponent_small", "bem"), V.HOLDS)
+check("exponent outside tol fails",
+      verdict(analysis([r], [power_fit("bem", 0.1, "v_lat", 2.0 + 1.1 * tol)]), "vlat_exponent_small", "bem"), V.FAILS)
+check("no fit (too few steady heights) is not testable",
+      verdict(analysis([r], []), "vlat_exponent_small", "bem"), V.UNTESTABLE)
+check("a fit at large ε does not count for small ε",
+      verdict(analysis([r], [power_fit("bem", 0.6, "v_lat", 2.0)]), "vlat_exponent_small", "bem"), V.UNTESTABLE)
+
+# (4.17) for h ≥ 2.5: ratio V_lat / V_(4.17) within ± tol; points that are not steady do not count.
+tol = CLAIMS["stresslet_far"]["tol"]
+good = run("bem", 0.3, [point(h, 0.01, 0.02, v_stresslet=0.01 * (1 + 0.5 * tol)) for h in heights])
+check("(4.17) inside tol holds", verdict(analysis([good]), "stresslet_far", "bem"), V.HOLDS)
+bad = copy.deepcopy(good)
+bad["points"][-1]["v_stresslet"] = 0.01 / (1 - 1.5 * tol)
+check("(4.17) outside tol fails", verdict(analysis([bad]), "stresslet_far", "bem"), V.FAILS)
+unsteady = copy.deepcopy(bad)
+for p in unsteady["points"]:
+    p["converged"] = 0
+check("(4.17) with no steady point is not testable", verdict(analysis([unsteady]), "stresslet_far", "bem"), V.UNTESTABLE)
+only_bad_unsteady = copy.deepcopy(bad)
+only_bad_unsteady["points"][-1]["converged"] = 0
+check("an unsteady point outside tol is left out",
+      verdict(analysis([only_bad_unsteady]), "stresslet_far", "bem"), V.HOLDS)
+res = V.CLAIMS["stresslet_far"](analysis([only_bad_unsteady]), CLAIMS["stresslet_far"], "bem")
+check("left-out count", res["left_out"], 1)
+failed_run = copy.deepcopy(good)
+failed_run["status"] = "failed"
+check("a failed run's points do not count", verdict(analysis([failed_run]), "stresslet_far", "bem"), V.UNTESTABLE)
+# Front tracking: the box-corrected velocity is the one judged.
+ft = run("ft", 0.3, [point(h, 0.01 * (1 + 3 * tol), 0.02, v_stresslet=0.01, v_lat_isolated=0.01) for h in heights])
+check("FT judged on v_lat_isolated", verdict(analysis([ft]), "stresslet_far", "ft"), V.HOLDS)
+for p in ft["points"]:
+    p["v_lat_isolated"] = float("nan")
+check("FT without isolated value judged on v_lat", verdict(analysis([ft]), "stresslet_far", "ft"), V.FAILS)
+
+# Tank-treading period linear in ε: at least min_eps steady periods at a height.
+n = CLAIMS["ttp_linear"]["min_eps"]
+lin = [run("bem", e, [point(1.5, 0.01, 0.02, tank_treading_period=12.5 + 5 * e)]) for e in (0.05, 0.1, 0.3, 0.6)]
+check("linear periods hold", verdict(analysis(lin), "ttp_linear", "bem"), V.HOLDS)
+check("too few ε is not testable", verdict(analysis(lin[: n - 1]), "ttp_linear", "bem"), V.UNTESTABLE)
+kinked = copy.deepcopy(lin)
+kinked[1]["points"][0]["tank_treading_period"] = 20.0
+check("non-linear periods fail", verdict(analysis(kinked), "ttp_linear", "bem"), V.FAILS)
+
+# Every claim in verdicts.toml has a rule, and an empty analysis is not testable everywhere.
+empty = analysis([])
+for key, c, res in V.judge(empty, CLAIMS):
+    for s, rr in res.items():
+        check(f"{key} ({s}) on an empty analysis", rr["verdict"], V.UNTESTABLE)
+
+print("\n".join("FAIL: " + f for f in fail) or f"verdicts: all checks passed ({len(CLAIMS)} claims)")
+sys.exit(1 if fail else 0)

@@ -1,0 +1,62 @@
+"""The report's first section: the seed's claims with the BEM and FT values, the tolerance and
+the verdicts (report_sections/verdicts.py, tolerances from validation/verdicts.toml)."""
+import html
+import os
+
+from report_sections import verdicts as V
+from report_sections.common import fmt
+
+CLAIMS_FILE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "verdicts.toml")
+CSS = {V.HOLDS: "holds", V.FAILS: "fails", V.UNTESTABLE: "untestable"}
+
+
+def _value(r):
+    v = r["value"]
+    return fmt(v, 3) if isinstance(v, (int, float)) else (v or "–")
+
+
+def verdicts(rep):
+    claims = V.load_claims(CLAIMS_FILE)
+    judged = V.judge(rep.a, claims)
+    rep.section("Verdicts: the seed's claims, tested one by one", "verdicts")
+    tally = {s: {} for s in V.SOLVERS}
+    for _, _, res in judged:
+        for s in V.SOLVERS:
+            tally[s][res[s]["verdict"]] = tally[s].get(res[s]["verdict"], 0) + 1
+    summary = "; ".join(f"{'BEM' if s == 'bem' else 'FT'}: " + ", ".join(
+        f"{n} {v}" for v, n in sorted(tally[s].items())) for s in V.SOLVERS)
+    rep.add("p", f"{len(judged)} claims of Singh, Li & Sarkar (2014). {summary}. BEM: boundary "
+                 "elements (Stokes flow, one wall, unbounded in x and z). FT: front tracking "
+                 "(Re = 0.05, the paper's box), its held points with the box's share removed "
+                 "(v_lat_isolated, v_slip_isolated of /quasi_steady) where the analysis has "
+                 "them; the FT values are at this suite's grid, not extrapolated. Only held points "
+                 "that met the steadiness test enter ('used'); points that did not, and points of "
+                 "failed runs, are counted ('left out') and shown open or × in the figures. "
+                 "Tolerances: validation/verdicts.toml, fixed before the runs, each with its reason.")
+    head = ["claim", "paper", "BEM", "FT", "tolerance", "verdict BEM", "verdict FT",
+            "used / left out (BEM; FT)", "figure"]
+    md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    rows = []
+    for key, c, res in judged:
+        b, f = res["bem"], res["ft"]
+        paper = (f"{c['lo']:g}–{c['hi']:g}" if "lo" in c else fmt(c.get("claimed"), 3))
+        counts = f"{b['used']}/{b['left_out']}; {f['used']}/{f['left_out']}"
+        md.append("| " + " | ".join([c["text"], paper, _value(b), _value(f), V.tolerance_text(c),
+                                     b["verdict"], f["verdict"], counts, f"[{c['figure']}]({c['figure']}.png)"]) + " |")
+        notes = " ".join(x for x in (f"BEM: {b['note']}." if b["note"] else "",
+                                     f"FT: {f['note']}." if f["note"] else "") if x)
+        rows.append(
+            "<tr>"
+            f"<td><b>{html.escape(c['text'])}</b><br><small>{html.escape(notes)}</small></td>"
+            f"<td class='num'>{html.escape(paper)}</td>"
+            f"<td class='num'>{html.escape(_value(b))}</td><td class='num'>{html.escape(_value(f))}</td>"
+            f"<td class='num' title='{html.escape(c['reason'], quote=True)}'>{html.escape(V.tolerance_text(c))}</td>"
+            f"<td class='{CSS[b['verdict']]}'>{b['verdict']}</td>"
+            f"<td class='{CSS[f['verdict']]}'>{f['verdict']}</td>"
+            f"<td class='num'>{counts}</td>"
+            f"<td><a href='#{c['figure']}'>{c['figure']}</a></td></tr>")
+    table = ('<div class="scroll"><table class="verdicts"><tr>' + "".join(f"<th>{h}</th>" for h in head)
+             + "</tr>" + "".join(rows) + "</table></div>")
+    rep.add("html", "\n".join(md), table)
+    reasons = "; ".join(f"{k}: {c['reason']}" for k, c in claims.items())
+    rep.add("p", "Why each tolerance (verdicts.toml): " + reasons + ".")
