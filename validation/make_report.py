@@ -47,7 +47,7 @@ class Report:
 
     def save(self, fig, name, caption):
         fig.tight_layout()
-        fig.savefig(os.path.join(self.out, name), dpi=DPI)
+        fig.savefig(os.path.join(self.out, name), dpi=DPI, bbox_inches="tight")
         plt.close(fig)
         self.add("img", name, caption)
 

@@ -4,6 +4,15 @@ import math
 COLOR = {"bem": "tab:blue", "ft": "tab:orange"}
 LABEL = {"bem": "BEM", "ft": "FT"}
 MARKERS = "osD^v<>pP*X"
+# Marker by (solver, particle), line style by solver; colours by the swept parameter (pcolor).
+MK = {("bem", "capsule"): "o", ("ft", "capsule"): "D", ("bem", "drop"): "s", ("ft", "drop"): "P"}
+LS = {"bem": "-", "ft": "--"}
+
+
+def pcolor(value, values):
+    """The colour of one value of a swept parameter (ε, Ca, h, λ) among all its values."""
+    vals = sorted(set(values))
+    return f"C{vals.index(value) % 10}" if value in vals else "k"
 
 
 def legend(ax, **kw):
@@ -40,6 +49,7 @@ def draw(ax, rps, x, y, color, marker, label=None, line=True, ms=5, **kw):
         groups[point_status(r, p)].append((xv, yv))
     first = True
     ls = kw.pop("ls", "-")
+    mfc = kw.pop("mfc", None)
     for st, pts in groups.items():
         if not pts:
             continue
@@ -49,7 +59,7 @@ def draw(ax, rps, x, y, color, marker, label=None, line=True, ms=5, **kw):
         first = False
         if st in ("steady", "release"):
             ax.plot(xs, ys, marker=marker, color=color, ls=ls if line else "none", ms=ms,
-                    label=lab, **kw)
+                    label=lab, mfc=mfc, **kw)
         elif st == "unsteady":
             ax.plot(xs, ys, marker=marker, color=color, ls="none", mfc="none", ms=ms, label=lab, **kw)
         else:

@@ -2,8 +2,8 @@
 (4.18) with ε_cr (Fig. 9), and the fitted power laws in a/h (appendix)."""
 import matplotlib.pyplot as plt
 
-from report_sections.common import (COLOR, LABEL, MARKERS, at15, draw, eps, kind, legend,
-                                    nh_by_height, point_status, seed_note)
+from report_sections.common import (COLOR, LABEL, LS, MK, at15, draw, eps, kind, legend,
+                                    nh_by_height, pcolor, point_status, seed_note)
 
 
 def stresslet(rep):
@@ -15,16 +15,18 @@ def stresslet(rep):
     for typ, axi in (("capsule", 1), ("drop", 2)):
         g = rep.groups(lambda r: r["params"]["type"] == typ and (typ == "drop" or r["params"]["law"] == "neo-hookean"),
                        by=("capillary", "lambda"))
-        for i, ((k, e, lam), rps) in enumerate(g.items()):
-            mk = MARKERS[i % len(MARKERS)]
+        es = [e for (_, e, _) in g]
+        for (k, e, lam), rps in g.items():
             allx += [p["S22_a_over_h2"] for _, p in rps]
-            draw(ax[axi], rps, lambda r, p: p["S22_a_over_h2"], lambda r, p: p["v_lat"], COLOR[k], mk,
-                 f"{LABEL[k]} {e:g}, λ = {lam:g}" if lam == 1 else None, False)
+            c = pcolor(e, es)
+            draw(ax[axi], rps, lambda r, p: p["S22_a_over_h2"], lambda r, p: p["v_lat"], c, MK[(k, typ)],
+                 f"{LABEL[k]} {e:g}" if lam == 1 else None, False)
             if typ == "capsule" and lam == 1:
-                draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_lat"], COLOR[k], mk,
-                     f"{LABEL[k]} ε = {e:g}", k == "bem")
-                draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_stresslet"], COLOR[k], mk, None,
-                     True, lw=0.8, ls="--", mfc="none")
+                draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_lat"], c, MK[(k, typ)],
+                     f"{LABEL[k]} ε = {e:g}", ls=LS[k])
+                if k == "bem":
+                    draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_stresslet"], c, "", None,
+                         lw=0.8, ls=":")
     if allx:
         lo = min(allx + [0])
         for axi in (1, 2):
@@ -35,14 +37,14 @@ def stresslet(rep):
         ax[3].plot(r["params"]["capillary"], p["S22"], mk, color=COLOR[kind(r)],
                    mfc=COLOR[kind(r)] if st == "steady" else "none")
     ax[0].axvline(2.5, color="k", lw=0.6, ls=":")
-    ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="(a) solid: simulated; dashed, open: (4.17)")
+    ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="(a) BEM solid, FT dashed; dotted: (4.17) of the BEM")
     ax[1].set(xlabel="S₂₂(a/h)²", ylabel="V_lat/γ̇a", title="(b) NH capsules, every λ")
     ax[2].set(xlabel="S₂₂(a/h)²", ylabel="V_lat/γ̇a", title="(c) drops")
     ax[3].set(xlabel="ε or Ca", ylabel="S₂₂ at h/a = 1.5", title="(d) circles: capsules, squares: drops")
     seed_note(ax[0], "seed: (4.17) matches\nfor h/a ≥ 2.5", (0.55, 0.97))
-    legend(ax[0], loc="upper right", fontsize=7, ncol=2, bbox_to_anchor=(1.0, 0.8))
-    legend(ax[1], loc="upper right", fontsize=7)
-    legend(ax[2], loc="upper right", fontsize=7)
+    legend(ax[0], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=3)
+    legend(ax[1], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=3)
+    legend(ax[2], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=3)
     rep.save(fig, "fig08.png", "Fig. 8 (and 10(d) for λ ≠ 1 in (b)): simulated V_lat against the "
              "stresslet theory (4.17). " + rep.counts(lambda r: r["params"]["law"] in ("neo-hookean", "")) + ".")
 
@@ -53,34 +55,34 @@ def finite_size(rep):
     rep.section("(4.17) at finite size: the image flow over the capsule's volume", "fig08b")
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     rows = []
-    for i, ((k, h), lst) in enumerate(nh_by_height(rep)):
-        if k != "bem":
-            continue
-        mk = MARKERS[i % len(MARKERS)]
-        draw(ax[0], lst, eps, lambda r, p: p["v_lat"] / p["v_image_centre"], COLOR[k], mk,
-             f"h/a = {h:g}: V_lat / (4.17)", True)
-        draw(ax[0], lst, eps, lambda r, p: p["v_lat"] / p["v_image_volume"], "tab:green", mk,
-             f"h/a = {h:g}: V_lat / volume mean", True, ls="--")
-        draw(ax[1], lst, eps, lambda r, p: p["v_image_volume"] / p["v_image_centre"], "tab:green", mk,
-             f"h/a = {h:g}", True)
+    groups = [g for g in nh_by_height(rep) if g[0][0] == "bem"]
+    hs = [h for (_, h), _ in groups]
+    for (k, h), lst in groups:
+        c = pcolor(h, hs)
+        draw(ax[0], lst, eps, lambda r, p: p["v_lat"] / p["v_image_centre"], c, "o",
+             f"h/a = {h:g}: V_lat / (4.17)", ls=":")
+        draw(ax[0], lst, eps, lambda r, p: p["v_lat"] / p["v_image_volume"], c, "s",
+             f"h/a = {h:g}: V_lat / volume mean")
+        draw(ax[1], lst, eps, lambda r, p: p["v_image_volume"] / p["v_image_centre"], c, "s", f"h/a = {h:g}")
         for r, p in lst:
             if point_status(r, p) == "steady":
                 rows.append([h, r["params"]["capillary"], p["D"], p["L"], p["B"], p["W"], p["v_lat"],
                              p["v_image_centre"], p["v_image_volume"], p["v_lat"] / p["v_image_centre"],
                              p["v_lat"] / p["v_image_volume"]])
     ax[0].axhline(1, color="k", lw=0.6)
-    ax[0].set(xlabel="ε", ylabel="ratio", title="(a) BEM V_lat against the point and the volume-mean image drift")
+    ax[0].axhspan(0.8, 1.2, color="0.92", zorder=0)
+    ax[0].set(xlabel="ε", ylabel="ratio", title="(a) BEM V_lat / image drift: dotted at the centre (4.17), solid over the volume")
     ax[1].axhline(1, color="k", lw=0.6)
     ax[1].set(xlabel="ε", ylabel="volume mean / centre", title="(b) the finite-size factor of the image drift")
-    legend(ax[0], loc="lower left", fontsize=7, ncol=2)
-    legend(ax[1], loc="upper left", fontsize=7)
+    legend(ax[0], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2)
+    legend(ax[1], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=4)
     rep.save(fig, "fig08b.png", "(4.17) at finite size. The centroid moves with the mean velocity "
              "inside the membrane, so the wall's share of V_lat is the mean of the image flow over "
              "the capsule's volume, of which (4.17) is the value at the centre. Here: the image "
              "flow of the point stresslet S (the run's own S_mem + S_vrat, full tensor) averaged "
              "over the equivalent ellipsoid L, B, W inclined at φ (validation/analysis/finite_size). "
              "If the BEM's gap below (4.17) were this finite-size effect, the dashed ratios would "
-             "sit at 1. " + rep.counts(lambda r: rep.nh1(r) and kind(r) == "bem") + ".")
+             "sit at 1 (grey band: the verdict's ± 20 %). " + rep.counts(lambda r: rep.nh1(r) and kind(r) == "bem") + ".")
     rep.add("table", ["h/a", "ε", "D", "L", "B", "W", "V_lat", "(4.17)", "volume mean",
                       "V_lat/(4.17)", "V_lat/volume mean"], sorted(rows))
 
@@ -89,12 +91,14 @@ def correlation(rep):
     """Fig. 9: V_lat of NH capsules against ε with (4.18), and the fitted ε_cr."""
     rep.section("Fig. 9: correlation (4.18) and ε_cr", "fig09")
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.4))
-    for i, ((k, h), lst) in enumerate(nh_by_height(rep)):
-        mk = MARKERS[i % len(MARKERS)]
+    groups = nh_by_height(rep)
+    hs = [h for (_, h), _ in groups]
+    for (k, h), lst in groups:
+        sty = dict(color=pcolor(h, hs), marker=MK[(k, "capsule")], ls=LS[k])
         lab = f"{LABEL[k]} h/a = {h:g}"
-        draw(ax[0], lst, eps, lambda r, p: p["v_lat"] * p["h"] ** 1.35, COLOR[k], mk, lab, k == "bem")
-        draw(ax[1], lst, eps, lambda r, p: p["v_lat"] * p["h"] ** 2, COLOR[k], mk, None, k == "bem")
-        draw(ax[2], lst, eps, lambda r, p: p["v_lat"], COLOR[k], mk, None, k == "bem")
+        draw(ax[0], lst, eps, lambda r, p: p["v_lat"] * p["h"] ** 1.35, label=lab, **sty)
+        draw(ax[1], lst, eps, lambda r, p: p["v_lat"] * p["h"] ** 2, **sty)
+        draw(ax[2], lst, eps, lambda r, p: p["v_lat"], **sty)
     vc = rep.a["theory"]["vs_capillary"]
     first = True
     for key in ("h=1.5", "h=3"):
@@ -109,7 +113,8 @@ def correlation(rep):
             k = "ft" if f["set"].startswith("ft") else "bem"
             for key, curve in f["curve"].items():
                 if key.startswith("h="):
-                    ax[2].plot(f["curve"]["capillary"], curve, "--", lw=0.8, color=COLOR[k],
+                    ax[2].plot(f["curve"]["capillary"], curve, "-." if k == "bem" else (0, (1, 3)), lw=1,
+                               color=pcolor(round(float(key[2:]), 3), hs),
                                label=f"{LABEL[k]} fit, ε_cr = {f['fit']['eps_cr']['value']:.3f}" if first[k] else None)
                     first[k] = False
     ax[0].set(xlabel="ε", ylabel="V_lat (h/a)^1.35", title="(a)")
@@ -118,8 +123,8 @@ def correlation(rep):
               xlim=(0, 0.8))
     seed_note(ax[0], "seed: V_lat ∝ (a/h)^1.35 at large ε:\ncurves collapse here", (0.03, 0.97))
     seed_note(ax[2], "seed: 0.125 < ε_cr < 0.175,\nintercept 0.021", (0.03, 0.97))
-    legend(ax[0], loc="lower right", fontsize=7, ncol=2)
-    legend(ax[2], loc="lower right", fontsize=7)
+    legend(ax[0], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=4)
+    legend(ax[2], loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2)
     rep.save(fig, "fig09.png", "Fig. 9: V_lat(h/a)^1.35 and V_lat(h/a)² against ε; (4.18) fitted to "
              "the steady points (intercept fitted) and with the paper's bounds. " + rep.counts(rep.nh1) + ".")
 

@@ -103,8 +103,7 @@ def membrane_laws(rep):
              ls="-" if k == "bem" else "--")
     ax[0].set(xlabel="ε", ylabel="V_lat/γ̇a", title="(a) circles, solid: BEM; diamonds, dashed: FT")
     ax[1].set(xlabel="ε", ylabel="V_slip/γ̇a", title="(b)")
-    seed_note(ax[0], "seed: NH ≈ SK C=1 ≈ ES A=3;
-SK C=10 lower", (0.03, 0.97))
+    seed_note(ax[0], "seed: NH ≈ SK C=1 ≈ ES A=3;\nSK C=10 lower", (0.03, 0.97))
     seed_note(ax[1], "seed: SK C=10 higher slip", (0.03, 0.97))
     legend(ax[0], loc="lower right", fontsize=7, ncol=2)
     rep.save(fig, "fig12.png", "Fig. 12: V_lat and V_slip against ε for the membrane laws. " + rep.counts(
