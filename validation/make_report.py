@@ -46,7 +46,8 @@ class Report:
         self.sections[-1][3].append(block)
 
     def save(self, fig, name, caption):
-        fig.tight_layout()
+        if not fig.legends:  # fig_legend has laid the figure out already
+            fig.tight_layout()
         fig.savefig(os.path.join(self.out, name), dpi=DPI, bbox_inches="tight")
         plt.close(fig)
         self.add("img", name, caption)
@@ -133,6 +134,7 @@ class Report:
         style = ("body{font-family:sans-serif;max-width:1200px;margin:auto;padding:1em;line-height:1.35}"
                  "table{border-collapse:collapse;font-size:85%;margin:0.5em 0}"
                  "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;vertical-align:top}"
+                 "td:first-child{text-align:left}"
                  "th{background:#eee}img{max-width:100%}figcaption{font-size:90%;color:#444}"
                  ".scroll{overflow-x:auto;max-width:100%}"
                  "nav{font-size:85%;margin-bottom:1em}nav a{margin-right:0.8em}"
@@ -159,6 +161,7 @@ SECTIONS = [
     viscosity_laws.viscosity_ratio,  # Figs. 10, 11: λ, β of (4.19)
     viscosity_laws.membrane_laws,    # Fig. 12
     "appendix",
+    verdict_table.tolerances,        # why each tolerance
     migration.power_laws,            # fitted exponents
     migration.correlation_table,     # ε_cr fits
     migration.point_table,           # every held point with (4.17)

@@ -20,6 +20,20 @@ def legend(ax, **kw):
         ax.legend(**kw)
 
 
+def fig_legend(fig, axes, ncol=4):
+    """One legend for the figure, below its axes, from the labelled lines of axes (no repeats)."""
+    seen, hs, ls = set(), [], []
+    for ax in axes:
+        for h, l in zip(*ax.get_legend_handles_labels()):
+            if l not in seen:
+                seen.add(l)
+                hs.append(h)
+                ls.append(l)
+    if hs:
+        fig.tight_layout()
+        fig.legend(hs, ls, loc="upper center", bbox_to_anchor=(0.5, 0.0), ncol=ncol)
+
+
 def line_theory(ax, x, y, label, style="k--"):
     ax.plot(x, y, style, lw=1, label=label)
 

@@ -5,7 +5,7 @@ import math
 
 import matplotlib.pyplot as plt
 
-from report_sections.common import (COLOR, LABEL, LS, MK, at15, draw, eps, kind, legend,
+from report_sections.common import (COLOR, LABEL, LS, MK, at15, draw, eps, fig_legend, kind, legend,
                                     nh_by_height, pcolor, seed_note)
 
 
@@ -31,12 +31,12 @@ def fig05(rep):
         lab = f"{LABEL[k]} h/a = {h:g}"
         draw(ax[0], lst, eps, lambda r, p: p["D"], label=lab, **sty)
         draw(ax[1], lst, eps, lambda r, p: math.degrees(p["phi"]), **sty)
-        draw(ax[2], lst, eps, lambda r, p: p["tank_treading_period"], label=lab, **sty)
+        draw(ax[2], lst, eps, lambda r, p: p["tank_treading_period"], **sty)
     free = unbounded(rep)
     if free:
         draw(ax[0], free, eps, lambda r, p: p["D"], "k", "*", "BEM unbounded (D∞)", ms=8)
         draw(ax[1], free, eps, lambda r, p: math.degrees(p["phi"]), "k", "*", ms=8)
-        draw(ax[2], free, eps, lambda r, p: p["tank_treading_period"], "k", "*", "BEM unbounded", ms=8)
+        draw(ax[2], free, eps, lambda r, p: p["tank_treading_period"], "k", "*", ms=8)
     vc = rep.a["theory"]["vs_capillary"]
     ax[0].plot(vc["capillary"], vc["h=1.5"]["capsule_D_small_deformation"], "k--", lw=1,
                label="small deformation, unbounded")
@@ -45,7 +45,7 @@ def fig05(rep):
     ax[1].set(xlabel="ε", ylabel="φ (deg)", title="(a) inclination")
     ax[2].set(xlabel="ε", ylabel="period γ̇T", title="(b) tank-treading period, one turn after steadiness")
     seed_note(ax[2], "seed: period linear in ε,\nhigher near the wall", (0.03, 0.97))
-    legend(ax[0], loc="upper center", bbox_to_anchor=(1.1, -0.15), ncol=5)
+    fig_legend(fig, ax, ncol=6)
     if not ax[2].lines or len(ax[2].lines) <= 1:
         ax[2].text(0.5, 0.5, "no steady point timed a full turn", transform=ax[2].transAxes, ha="center")
     rep.save(fig, "fig05.png", "Fig. 5: D, φ and the tank-treading period of held NH capsules "

@@ -3,7 +3,7 @@ import math
 
 import matplotlib.pyplot as plt
 
-from report_sections.common import LABEL, draw, fmt, kind, legend, line_theory, seed_note, short_res
+from report_sections.common import LABEL, draw, fig_legend, fmt, kind, legend, line_theory, seed_note, short_res
 
 
 def suite(rep):
@@ -83,7 +83,7 @@ def _fig04(rep, tr):
     ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="Fig. 4: V_lat(h) of releases and held points")
     ax[1].set(xlabel="h/a", ylabel="D", title="Fig. 4 inset: D(h)")
     seed_note(ax[0], "seed: after the transient all starts\nfollow one curve", (0.45, 0.97))
-    legend(ax[0], loc="lower left")
+    fig_legend(fig, ax, ncol=3)
     rep.save(fig, "fig04.png", "Fig. 4: migration velocity and deformation against height for "
                                "several starts, with the held points (filled: steady; open: not "
                                "steady).")

@@ -39,7 +39,7 @@ def verdicts(rep):
     rows = []
     for key, c, res in judged:
         b, f = res["bem"], res["ft"]
-        paper = (f"{c['lo']:g}–{c['hi']:g}" if "lo" in c else fmt(c.get("claimed"), 3))
+        paper = c.get("paper") or (f"{c['lo']:g}–{c['hi']:g}" if "lo" in c else fmt(c.get("claimed"), 3))
         counts = f"{b['used']}/{b['left_out']}; {f['used']}/{f['left_out']}"
         md.append("| " + " | ".join([c["text"], paper, _value(b), _value(f), V.tolerance_text(c),
                                      b["verdict"], f["verdict"], counts, f"[{c['figure']}]({c['figure']}.png)"]) + " |")
@@ -55,8 +55,15 @@ def verdicts(rep):
             f"<td class='{CSS[f['verdict']]}'>{f['verdict']}</td>"
             f"<td class='num'>{counts}</td>"
             f"<td><a href='#{c['figure']}'>{c['figure']}</a></td></tr>")
-    table = ('<div class="scroll"><table class="verdicts"><tr>' + "".join(f"<th>{h}</th>" for h in head)
+    table = ('<div class="scroll"><table class="verdicts"><tr>' + "".join(f"<th style='text-align:left'>{h}</th>" for h in head)
              + "</tr>" + "".join(rows) + "</table></div>")
     rep.add("html", "\n".join(md), table)
-    reasons = "; ".join(f"{k}: {c['reason']}" for k, c in claims.items())
-    rep.add("p", "Why each tolerance (verdicts.toml): " + reasons + ".")
+    rep.add("p", "Why each tolerance: appendix, Tolerances.")
+
+
+def tolerances(rep):
+    """The tolerances of verdicts.toml with their reasons (appendix)."""
+    claims = V.load_claims(CLAIMS_FILE)
+    rep.section("Tolerances of the verdicts (validation/verdicts.toml)", "tolerances")
+    rep.add("table", ["claim", "tolerance", "reason"],
+            [[c["text"], V.tolerance_text(c), c["reason"]] for c in claims.values()])

@@ -382,6 +382,8 @@ def judge(a, claims):
 
 
 def tolerance_text(c):
+    if "tol_text" in c:
+        return c["tol_text"]
     if "lo" in c:
         return f"{c['lo']:g} – {c['hi']:g}"
     if c.get("tol", 0) == 0:
