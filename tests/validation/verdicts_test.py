@@ -101,6 +101,22 @@ kinked = copy.deepcopy(lin)
 kinked[1]["points"][0]["tank_treading_period"] = 20.0
 check("non-linear periods fail", verdict(analysis(kinked), "ttp_linear", "bem"), V.FAILS)
 
+# Membrane laws at h/a = 1.5 (labels as the law registry writes them).
+def laws(v_sk10, s_sk10, spread=0.0):
+    out = []
+    for e in (0.1, 0.3):
+        for law, label, v, vs in (("neo-hookean", "NH", 0.03, 0.06), ("skalak", "SK C=1", 0.03 * (1 + spread), 0.06),
+                                  ("evans-skalak", "ES A=3", 0.03, 0.06), ("skalak", "SK C=10", v_sk10, s_sk10)):
+            out.append(run("bem", e, [point(1.5, v, vs)], rid=f"{label}{e}", law=law, label=label))
+    return analysis(out)
+
+
+check("stiff law lower V_lat, higher V_slip holds", verdict(laws(0.02, 0.07), "laws_stiff", "bem"), V.HOLDS)
+check("stiff law higher V_lat fails", verdict(laws(0.04, 0.07), "laws_stiff", "bem"), V.FAILS)
+tol = CLAIMS["laws_similar"]["tol"]
+check("similar laws hold", verdict(laws(0.02, 0.07, 0.5 * tol), "laws_similar", "bem"), V.HOLDS)
+check("dissimilar laws fail", verdict(laws(0.02, 0.07, 2 * tol), "laws_similar", "bem"), V.FAILS)
+
 # Every claim in verdicts.toml has a rule, and an empty analysis is not testable everywhere.
 empty = analysis([])
 for key, c, res in V.judge(empty, CLAIMS):

@@ -99,16 +99,26 @@ def _release(a, solver):
     return None
 
 
+def _h_at(r, t_at):
+    t, y = r["series"]["t"], r["series"]["yc"]
+    if not t or t[-1] < t_at - 1e-6:
+        return None
+    k = next(i for i, x in enumerate(t) if x >= t_at - 1e-9)
+    return y[k] if k == 0 or t[k] == t_at else y[k - 1] + (y[k] - y[k - 1]) * (t_at - t[k - 1]) / (t[k] - t[k - 1])
+
+
 def h_t50(a, c, solver):
     r = _release(a, solver)
+    paper = next((q for q in a["runs"] if q["id"] == "results_fig03_ft_h1.2_paper" and q.get("has_data")), None)
+    extra = ""
+    if solver == "ft" and paper is not None and _h_at(paper, 50) is not None:
+        extra = f"; the committed 96 × 96 × 48 release: {_h_at(paper, 50):.3f}"
     if r is None or not ok(r):
-        return untestable("no release from h0 = 1.2")
-    t, y = r["series"]["t"], r["series"]["yc"]
-    if t[-1] < 50 - 1e-6:
-        return untestable(f"run ends at t′ = {t[-1]:g}")
-    k = next(i for i, x in enumerate(t) if x >= 50 - 1e-9)
-    h = y[k] if k == 0 or t[k] == 50 else y[k - 1] + (y[k] - y[k - 1]) * (50 - t[k - 1]) / (t[k] - t[k - 1])
-    return result(h, within(h, c["claimed"], c["tol"]), 1, 0, f"h/a at t′ = 50, {r['id']}")
+        return untestable("no release from h0 = 1.2" + extra)
+    h = _h_at(r, 50)
+    if h is None:
+        return untestable(f"run ends at t′ = {r['series']['t'][-1]:g}" + extra)
+    return result(h, within(h, c["claimed"], c["tol"]), 1, 0, f"h/a at t′ = 50, {r['id']}{extra}")
 
 
 def slip_ratio(a, c, solver):
@@ -291,13 +301,14 @@ def _laws_at15(a, solver):
     return laws, n_out
 
 
-def _label(laws, prefix):
-    return next((k for k in laws if k.startswith(prefix)), None)
+def _label(laws, name):
+    """The law's label as the registry writes it (common/laws/registry.cpp), if present."""
+    return name if name in laws else None
 
 
 def laws_similar(a, c, solver):
     laws, n_out = _laws_at15(a, solver)
-    names = [_label(laws, "NH"), _label(laws, "SK C = 1") or _label(laws, "SK (C = 1"), _label(laws, "ES")]
+    names = [_label(laws, "NH"), _label(laws, "SK C=1"), _label(laws, "ES A=3")]
     names = [n for n in names if n]
     if len(names) < 3:
         return untestable(f"steady points of {len(names)} of the 3 laws", 0, n_out)
@@ -314,7 +325,7 @@ def laws_similar(a, c, solver):
 
 def laws_stiff(a, c, solver):
     laws, n_out = _laws_at15(a, solver)
-    nh, stiff = _label(laws, "NH"), _label(laws, "SK C = 10") or _label(laws, "SK (C = 10")
+    nh, stiff = _label(laws, "NH"), _label(laws, "SK C=10")
     if not nh or not stiff:
         return untestable("no steady NH or SK C = 10 point", 0, n_out)
     eps = sorted(set(laws[nh]) & set(laws[stiff]))
