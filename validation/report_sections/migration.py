@@ -83,6 +83,20 @@ def finite_size(rep):
              "over the equivalent ellipsoid L, B, W inclined at φ (validation/analysis/finite_size). "
              "If the BEM's gap below (4.17) were this finite-size effect, the dashed ratios would "
              "sit at 1 (grey band: the verdict's ± 20 %). " + rep.counts(lambda r: rep.nh1(r) and kind(r) == "bem") + ".")
+    far = [row for row in rows if row[0] >= 2.5 - 1e-6]
+    if far:
+        g0 = [1 - row[9] for row in far]
+        g1 = [1 - row[10] for row in far]
+        share = [(a - b) / a for a, b in zip(g0, g1) if a > 0.02]
+        rep.add("p", f"At h/a ≥ 2.5 ({len(far)} steady BEM points) V_lat is {100 * min(g0):.0f}–"
+                     f"{100 * max(g0):.0f} % below (4.17) and {100 * min(g1):.0f}–{100 * max(g1):.0f} % "
+                     f"below the volume mean of the image flow"
+                     + (f": the capsule's finite extent accounts for {100 * min(share):.0f}–"
+                        f"{100 * max(share):.0f} % of the gap" if share else "")
+                     + ". The correction keeps the point stresslet as the source: the higher "
+                       "moments of the membrane's force distribution are not in it.")
+    else:
+        rep.add("p", "No steady BEM point at h/a ≥ 2.5 in this suite.")
     rep.add("table", ["h/a", "ε", "D", "L", "B", "W", "V_lat", "(4.17)", "volume mean",
                       "V_lat/(4.17)", "V_lat/volume mean"], sorted(rows))
 
