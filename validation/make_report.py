@@ -123,7 +123,7 @@ class Report:
                     md.append("| " + " | ".join(head) + " |")
                     md.append("|" + "---|" * len(head))
                     for row in rows:
-                        md.append("| " + " | ".join(fmt(c) for c in row) + " |")
+                        md.append("| " + " | ".join(fmt(c).replace("|", "\\|") for c in row) + " |")
                     md.append("")
                     body.append('<div class="scroll"><table><tr>' + "".join(f"<th>{html.escape(h)}</th>" for h in head)
                                 + "</tr>" + "".join("<tr>" + "".join(

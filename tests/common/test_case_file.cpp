@@ -101,7 +101,7 @@ threads = 4
 
 TEST(CaseFile, AttributesListEveryKey) {
   const auto attrs = case_attributes(Case{});
-  EXPECT_EQ(attrs.size(), 31u);  // 28 + the law parameters C, A, psi
+  EXPECT_EQ(attrs.size(), 32u);  // 29 + the law parameters C, A, psi
   auto find = [&](const std::string& k) {
     for (const auto& [key, v] : attrs)
       if (key == k) return v;
@@ -112,6 +112,7 @@ TEST(CaseFile, AttributesListEveryKey) {
   EXPECT_EQ(find("flow.wall"), "true");
   EXPECT_EQ(find("fronttrack.cells"), "[96, 96, 48]");
   EXPECT_EQ(find("run.threads"), "0");
+  EXPECT_EQ(find("run.turns"), "0");
   EXPECT_EQ(find("particle.psi"), "0.5");
   EXPECT_EQ(find("fronttrack.viscous_tolerance"), "1e-09");
 }

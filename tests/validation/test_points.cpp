@@ -102,3 +102,16 @@ TEST(QuasiSteadyPoints, TableRowsWithTheirHeightsViscousStresslet) {
     EXPECT_EQ(pts[k].source, "quasi-steady");
   }
 }
+
+TEST(CaseParams, HeldFrontTrackingIsFrontTracking) {
+  // ftcapsule writes "ftcapsule quasi-steady" for held heights: still the front tracking.
+  CaseParams p;
+  for (const char* s : {"ftcapsule", "ftcapsule quasi-steady"}) {
+    p.solver = s;
+    EXPECT_TRUE(p.front_tracking()) << s;
+  }
+  for (const char* s : {"bemcapsule", "bemcapsule quasi-steady"}) {
+    p.solver = s;
+    EXPECT_FALSE(p.front_tracking()) << s;
+  }
+}

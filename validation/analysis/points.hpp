@@ -15,7 +15,8 @@ namespace caps::analysis {
 struct CaseParams {
   std::string solver, version;  // root attributes beside the case keys
   Case c;
-  bool front_tracking() const { return solver == "ftcapsule"; }
+  // The solver attribute is "ftcapsule" or, for held heights, "ftcapsule quasi-steady".
+  bool front_tracking() const { return solver.rfind("ftcapsule", 0) == 0; }
   // (type, law, C or A, capillary, λ) as one string: equal keys are matched runs.
   std::string physics_key() const;
 };

@@ -41,8 +41,9 @@ def verdicts(rep):
         b, f = res["bem"], res["ft"]
         paper = c.get("paper") or (f"{c['lo']:g}–{c['hi']:g}" if "lo" in c else fmt(c.get("claimed"), 3))
         counts = f"{b['used']}/{b['left_out']}; {f['used']}/{f['left_out']}"
-        md.append("| " + " | ".join([c["text"], paper, _value(b), _value(f), V.tolerance_text(c),
-                                     b["verdict"], f["verdict"], counts, f"[{c['figure']}]({c['figure']}.png)"]) + " |")
+        cells = [c["text"], paper, _value(b), _value(f), V.tolerance_text(c), b["verdict"], f["verdict"],
+                 counts, f"[{c['figure']}]({c['figure']}.png)"]
+        md.append("| " + " | ".join(x.replace("|", "\\|") for x in cells) + " |")
         notes = " ".join(x for x in (f"BEM: {b['note']}." if b["note"] else "",
                                      f"FT: {f['note']}." if f["note"] else "") if x)
         rows.append(

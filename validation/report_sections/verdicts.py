@@ -169,8 +169,9 @@ def _exponent_claim(quantity, pred_key):
         ci = max(f["fit"]["exponent"]["ci95"] for f in fits)
         note = ", ".join(f"ε = {f['capillary']:g}: {f['fit']['exponent']['value']:.2f} ± "
                          f"{f['fit']['exponent']['ci95']:.2f}" for f in fits)
+        corr = " (box-corrected V)" if any(f.get("box_corrected") for f in fits) else ""
         return result(rng(ex), all_within(ex, c["claimed"], c["tol"]), sum(f["points"] for f in fits),
-                      len(out), note + f" (largest 95 % interval ± {ci:.2f})")
+                      len(out), note + f" (largest 95 % interval ± {ci:.2f}){corr}")
     return claim
 
 

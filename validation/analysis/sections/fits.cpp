@@ -2,7 +2,8 @@
 // crossings, unsteady rows and failed runs are left out): V_lat, V_slip ∝ (a/h)ⁿ, D ∝ (a/h)ᵐ and
 // D − D∞ ∝ (a/h)ᵐ with D∞ from the unbounded run of the same physics, each from at least
 // FitRules::min_heights heights spanning a factor min_span in h; ε_cr of (4.18); β of (4.19) from
-// at least min_lambdas viscosity ratios (runs.hpp).
+// at least min_lambdas viscosity ratios (runs.hpp). The velocities are front tracking's
+// box-corrected v_lat_isolated, v_slip_isolated where the rows have them.
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -30,6 +31,10 @@ bool steady(const Run& r, const Point& pt) {
   if (!rules_.steady_only) return true;
   return pt.converged == 1 && (st == r.row.end() || st->second == "ok");
 }
+
+// The velocities a fit takes: front tracking's box-corrected ones where the row has them.
+double lateral(const Point& pt) { return std::isfinite(pt.v_lat_isolated) ? pt.v_lat_isolated : pt.v_lat; }
+double slip(const Point& pt) { return std::isfinite(pt.v_slip_isolated) ? pt.v_slip_isolated : pt.v_slip; }
 
 bool spans(const std::set<double>& hs) {
   return hs.size() >= rules_.min_heights && *hs.rbegin() >= rules_.min_span * *hs.begin() - 1e-9;
@@ -79,8 +84,8 @@ void write_power_laws(Json& j, const std::vector<Run>& runs) {
       std::vector<double> x, y;
       std::set<double> hs;
       for (const auto& [r, pt] : pts) {
-        const double v = what == "D" ? pt->D : what == "v_slip" ? pt->v_slip
-                         : what == "D_minus_D_inf" ? pt->D - D_inf : pt->v_lat;
+        const double v = what == "D" ? pt->D : what == "v_slip" ? slip(*pt)
+                         : what == "D_minus_D_inf" ? pt->D - D_inf : lateral(*pt);
         if (!finite_positive(v)) continue;
         x.push_back(1.0 / pt->h);
         y.push_back(v);
@@ -97,6 +102,9 @@ void write_power_laws(Json& j, const std::vector<Run>& runs) {
       j.field("points", x.size()).field("h_min", *hs.begin()).field("h_max", *hs.rbegin());
       j.field("h", std::vector<double>(hs.begin(), hs.end())).field("x", x).field("y", y);
       if (what == "D_minus_D_inf") j.field("D_inf", D_inf);
+      bool corrected = false;
+      for (const auto& [r, pt] : pts) corrected = corrected || std::isfinite(pt->v_lat_isolated);
+      j.field("box_corrected", r0.kind() == "ft" && corrected && (what == "v_lat" || what == "v_slip"));
       j.key("fit");
       write_fit(j, f, {"prefactor", "exponent"});
       j.end_object();
@@ -115,7 +123,7 @@ void write_critical_capillary(Json& j, const std::vector<Run>& runs) {
     if (r.has_data && r.pooled && q.type == "capsule" && q.law == "neo-hookean" &&
         q.viscosity_ratio == 1.0)
       for (const Point& pt : r.points)
-        if (std::isfinite(pt.v_lat) && steady(r, pt)) {
+        if (std::isfinite(lateral(pt)) && steady(r, pt)) {
           const std::string key = r.kind() + " | " + r.resolution;
           corr[key].push_back(&pt);
           corr_eps[key].push_back(q.capillary);
@@ -137,7 +145,7 @@ void write_critical_capillary(Json& j, const std::vector<Run>& runs) {
       for (std::size_t i : idx) {
         e.push_back(corr_eps.at(key)[i]);
         h.push_back(pts[i]->h);
-        v.push_back(pts[i]->v_lat);
+        v.push_back(lateral(*pts[i]));
         distinct.insert(corr_eps.at(key)[i]);
       }
       // A height's own fit needs points on both sides of ε_cr: at least 5 capillary numbers.
@@ -178,12 +186,12 @@ void write_viscosity_ratio(Json& j, const std::vector<Run>& runs) {
   std::map<std::string, std::pair<const Run*, double>> beta_info;
   for (const Run& r : runs)
     for (const Point& pt : r.points) {
-      if (!r.pooled || !finite_positive(pt.v_lat) || !steady(r, pt)) continue;
+      if (!r.pooled || !finite_positive(lateral(pt)) || !steady(r, pt)) continue;
       CaseParams q = r.p;
       q.c.particle.viscosity_ratio = 1.0;
       const std::string key =
           r.kind() + " | " + q.physics_key() + " | h=" + g4(pt.h) + " | " + r.resolution;
-      beta_sets[key].emplace_back(r.p.c.particle.viscosity_ratio, pt.v_lat);
+      beta_sets[key].emplace_back(r.p.c.particle.viscosity_ratio, lateral(pt));
       beta_info[key] = {&r, pt.h};
     }
   j.key("viscosity_ratio").begin_array();
