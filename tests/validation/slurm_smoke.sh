@@ -107,7 +107,7 @@ if a != b:
     fail.append(f"{requeued}: series differ from the uninterrupted run: "
                 + ", ".join(k for k in sorted(set(a) | set(b)) if a.get(k) != b.get(k)))
 
-VOLATILE = {"wall_s", "skipped", "manifest", "dir", "file"}  # dir, file: relative to the manifest
+VOLATILE = {"wall_s", "skipped", "manifest", "dir", "file", "finished"}  # dir, file: relative to the manifest
 def strip(x):
     if isinstance(x, dict):
         return {k: strip(v) for k, v in x.items() if k not in VOLATILE}

@@ -29,11 +29,12 @@ def suite(rep):
     rows = []
     for r in a["runs"]:
         p = r.get("params", {})
+        cur = {"1": "yes", "0": "no (older result)"}.get(str(r.get("current", "")), "")
         rows.append([r["id"], r.get("figure", ""), r.get("solver") or p.get("solver", ""), r.get("status", ""),
-                     p.get("resolution", ""), p.get("version", ""), float(r.get("wall_s") or 0),
+                     p.get("resolution", ""), float(r.get("wall_s") or 0), r.get("finished", ""), cur,
                      len(r.get("points", [])), r.get("message", "") or r.get("error", "")])
-    rep.add("table", ["run", "figure", "solver", "status", "resolution", "version", "wall s",
-                      "points", "message"], rows)
+    rep.add("table", ["run", "figure", "solver", "status", "resolution", "wall s", "finished (UTC)",
+                      "current", "points", "message"], rows)
 
 
 def _fig03(rep, tr):

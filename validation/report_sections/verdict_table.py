@@ -33,6 +33,16 @@ def verdicts(rep):
                  "that met the steadiness test enter ('used'); points that did not, and points of "
                  "failed runs, are counted ('left out') and shown open or × in the figures. "
                  "Tolerances: validation/verdicts.toml, fixed before the runs, each with its reason.")
+    own = [r for r in rep.a["runs"] if not r["id"].startswith("results_")]
+    cur = sum(1 for r in own if str(r.get("current")) == "1")
+    old = sum(1 for r in own if str(r.get("current")) == "0")
+    miss = sum(1 for r in own if r.get("status") == "missing")
+    if old or miss:
+        rep.add("p", f"Of the suite's {len(own)} runs, {cur} are current (this suite definition "
+                     f"and binary), {old} are older results of the same run id (made with the "
+                     f"previous suite's settings, used as they are: the analysis reads each run's "
+                     f"own case) and {miss} are missing; the run table in the appendix says which. "
+                     "The workflow reruns what is not current.")
     head = ["claim", "paper", "BEM", "FT", "tolerance", "verdict BEM", "verdict FT",
             "used / left out (BEM; FT)", "figure"]
     md = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]

@@ -22,7 +22,16 @@ sys.path.insert(0, os.path.join(ROOT, "validation"))
 import suites  # noqa: E402
 
 COLUMNS = ["id", "figure", "solver", "dir", "file", "status", "exit_code", "wall_s", "threads",
-           "skipped", "message", "overrides"]
+           "skipped", "message", "overrides", "finished", "current"]
+
+
+def current(out, rid, rec):
+    """1 when the run's record holds the hash of its params file (this suite definition and
+    binary), 0 when it is an older result, "" without a params file."""
+    params = read_json(os.path.join(out, "params", rid + ".json"))
+    if not params or not rec:
+        return ""
+    return int(rec.get("hash") == params.get("hash"))
 
 
 def read_json(path):
@@ -71,7 +80,7 @@ def main():
             path = os.path.join(ROOT, c.file)
             row = [c.id, c.figure, "", os.path.dirname(os.path.relpath(path, out)),
                    os.path.relpath(path, out), "ok", "", f"{c.wall_s:.2f}", "", 1,
-                   "committed result: " + c.note, ""]
+                   "committed result: " + c.note, "", "", ""]
             f.write("\t".join(str(x) for x in row) + "\n")
         for r in runs:
             rec = records[r.id]
@@ -80,7 +89,10 @@ def main():
                    "status": rec.get("status", "missing"),
                    "exit_code": rec.get("exit_code", ""), "wall_s": f"{rec.get('wall_s', 0.0):.2f}",
                    "threads": rec.get("threads", ""), "skipped": int(r.id not in ran),
-                   "message": rec.get("message", ""), "overrides": " ".join(r.overrides())}
+                   "message": rec.get("message", ""), "overrides": " ".join(r.overrides()),
+                   "finished": time.strftime("%Y-%m-%d %H:%M", time.gmtime(rec["finished"]))
+                   if rec.get("finished") else "",
+                   "current": current(out, r.id, rec)}
             f.write("\t".join(str(row[c]).replace("\t", " ").replace("\n", " ") for c in COLUMNS) + "\n")
 
     counts = {}
