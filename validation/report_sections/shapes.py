@@ -117,7 +117,7 @@ def fig02(rep):
                 a.plot([0], [sh["yc"]], "k+", ms=5)
                 a.set_title(f"{LABEL[k]}, t′ = {sh['t']:g}, h/a = {sh['yc']:.2f}")
             a.axhline(0, color="k", lw=2)
-            a.set(xlim=(-2, 2), ylim=(-0.1, 4.6), aspect="equal", xlabel="(x − x_c)/a")
+            a.set(xlim=(-2.6, 2.6), ylim=(-0.1, 4.6), aspect="equal", xlabel="(x − x_c)/a")
             if j == 0:
                 a.set_ylabel("y/a")
     rep.save(fig, "fig02.png", "Fig. 2: cross-sections z = z_c of the membrane at t′ = "
