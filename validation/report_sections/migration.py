@@ -127,7 +127,7 @@ def correlation(rep):
             k = "ft" if f["set"].startswith("ft") else "bem"
             for key, curve in f["curve"].items():
                 if key.startswith("h="):
-                    ax[2].plot(f["curve"]["capillary"], curve, "-." if k == "bem" else (0, (1, 3)), lw=1,
+                    ax[2].plot(f["curve"]["capillary"], curve, ls="-." if k == "bem" else (0, (1, 2)), lw=1,
                                color=pcolor(round(float(key[2:]), 3), hs),
                                label=f"{LABEL[k]} fit, ε_cr = {f['fit']['eps_cr']['value']:.3f}" if first[k] else None)
                     first[k] = False
