@@ -117,6 +117,22 @@ tol = CLAIMS["laws_similar"]["tol"]
 check("similar laws hold", verdict(laws(0.02, 0.07, 0.5 * tol), "laws_similar", "bem"), V.HOLDS)
 check("dissimilar laws fail", verdict(laws(0.02, 0.07, 2 * tol), "laws_similar", "bem"), V.FAILS)
 
+# ε_cr: inside the paper's range holds, outside fails, not bracketed by the data is not testable.
+def crit(value, caps, ci=0.01):
+    a = analysis([])
+    a["fits"]["critical_capillary"] = [{"set": "bem | mesh", "heights": "all", "intercept_fitted": True,
+                                        "points": 24, "capillaries": caps,
+                                        "fit": {"converged": True, "eps_cr": {"value": value, "ci95": ci},
+                                                "intercept": {"value": 0.0, "ci95": 0.01}}}]
+    return a
+
+
+caps6 = [0.05, 0.1, 0.2, 0.3, 0.45, 0.6]
+check("eps_cr in range holds", verdict(crit(0.15, caps6), "eps_cr", "bem"), V.HOLDS)
+check("eps_cr out of range fails", verdict(crit(0.25, caps6), "eps_cr", "bem"), V.FAILS)
+check("eps_cr at the largest eps is not testable", verdict(crit(0.2, [0.05, 0.1, 0.2]), "eps_cr", "bem"), V.UNTESTABLE)
+check("eps_cr with a zero interval is not testable", verdict(crit(0.15, caps6, 0.0), "eps_cr", "bem"), V.UNTESTABLE)
+
 # Every claim in verdicts.toml has a rule, and an empty analysis is not testable everywhere.
 empty = analysis([])
 for key, c, res in V.judge(empty, CLAIMS):

@@ -199,6 +199,11 @@ def eps_cr(a, c, solver):
     if f is None or not f["fit"]["converged"]:
         return untestable("no (4.18) fit: too few steady heights or ε", len(used), len(out))
     v = f["fit"]["eps_cr"]
+    caps = f["capillaries"]
+    # ε_cr is measured only when points lie on both sides of it (else the fit is degenerate).
+    if not (min(caps) < v["value"] < max(caps)) or not finite(v["ci95"]) or v["ci95"] <= 0:
+        return result(v["value"], UNTESTABLE, f["points"], len(out),
+                      f"ε_cr not bracketed by the steady points (ε = {', '.join(f'{e:g}' for e in caps)})")
     verdict = HOLDS if c["lo"] <= v["value"] <= c["hi"] else FAILS
     return result(v["value"], verdict, f["points"], len(out),
                   f"± {v['ci95']:.3f} (95 %), intercept fitted, {len(f['capillaries'])} ε")
