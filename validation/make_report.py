@@ -125,16 +125,17 @@ class Report:
                     for row in rows:
                         md.append("| " + " | ".join(fmt(c).replace("|", "\\|") for c in row) + " |")
                     md.append("")
+                    num = lambda c: isinstance(c, (int, float)) and not isinstance(c, bool)  # noqa: E731
                     body.append('<div class="scroll"><table><tr>' + "".join(f"<th>{html.escape(h)}</th>" for h in head)
                                 + "</tr>" + "".join("<tr>" + "".join(
-                                    f"<td>{html.escape(fmt(c))}</td>" for c in row) + "</tr>"
-                                    for row in rows) + "</table></div>")
+                                    f"<td class='{'num' if num(c) else 'txt'}'>{html.escape(fmt(c))}</td>"
+                                    for c in row) + "</tr>" for row in rows) + "</table></div>")
         with open(os.path.join(self.out, "report.md"), "w") as f:
             f.write("\n".join(md) + "\n")
         style = ("body{font-family:sans-serif;max-width:1200px;margin:auto;padding:1em;line-height:1.35}"
                  "table{border-collapse:collapse;font-size:85%;margin:0.5em 0}"
-                 "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right;vertical-align:top}"
-                 "td:first-child{text-align:left}"
+                 "td,th{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top}"
+                 "td.num{text-align:right}"
                  "th{background:#eee}img{max-width:100%}figcaption{font-size:90%;color:#444}"
                  ".scroll{overflow-x:auto;max-width:100%}"
                  "nav{font-size:85%;margin-bottom:1em}nav a{margin-right:0.8em}"

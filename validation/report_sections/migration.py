@@ -27,6 +27,9 @@ def stresslet(rep):
                 if k == "bem":
                     draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_stresslet"], c, "", None,
                          lw=0.8, ls=":")
+    for axi, typ in ((1, "capsule"), (2, "drop")):
+        if not ax[axi].lines:
+            ax[axi].text(0.5, 0.5, f"no held {typ} points", transform=ax[axi].transAxes, ha="center")
     if allx:
         lo = min(allx + [0])
         for axi in (1, 2):
@@ -69,6 +72,9 @@ def finite_size(rep):
                 rows.append([h, r["params"]["capillary"], p["D"], p["L"], p["B"], p["W"], p["v_lat"],
                              p["v_image_centre"], p["v_image_volume"], p["v_lat"] / p["v_image_centre"],
                              p["v_lat"] / p["v_image_volume"]])
+    if not groups:
+        for x in ax:
+            x.text(0.5, 0.5, "no held BEM points of NH capsules", transform=x.transAxes, ha="center")
     ax[0].axhline(1, color="k", lw=0.6)
     ax[0].axhspan(0.8, 1.2, color="0.92", zorder=0)
     ax[0].set(xlabel="ε", ylabel="ratio", title="(a) BEM V_lat / image drift: dotted at the centre (4.17), solid over the volume")
