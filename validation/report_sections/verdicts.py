@@ -128,7 +128,9 @@ def slip_ratio(a, c, solver):
     v = r["summary"].get("slip_over_lateral_after_t10")
     if not finite(v):
         return untestable("run shorter than t′ = 10")
-    return result(v, within(v, c["claimed"], c["tol"]), 1, 0, f"mean V_slip / mean V_lat, t′ > 10, {r['id']}")
+    box = " (a release in the paper's box: not box-corrected)" if solver == "ft" else ""
+    return result(v, within(v, c["claimed"], c["tol"]), 1, 0,
+                  f"mean V_slip / mean V_lat, t′ > 10, {r['id']}{box}")
 
 
 def collapse(a, c, solver):
