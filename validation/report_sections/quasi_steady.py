@@ -44,6 +44,7 @@ def fig05(rep):
     ax[0].set(xlabel="ε", ylabel="D", ylim=(0, 0.8), title="(a) deformation")
     ax[1].set(xlabel="ε", ylabel="φ (deg)", title="(a) inclination")
     ax[2].set(xlabel="ε", ylabel="period γ̇T", title="(b) tank-treading period, one turn after steadiness")
+    ax[2].margins(y=0.35)  # room for the note above the points
     seed_note(ax[2], "seed: period linear in ε,\nhigher near the wall", (0.03, 0.97))
     fig_legend(fig, ax, ncol=6)
     if not ax[2].lines or len(ax[2].lines) <= 1:
