@@ -43,10 +43,10 @@ sed -i 's/"particle.law": "skalak", "particle.C": 1.0}/"particle.law": "skalak",
 expect "Skalak C = 1 override changed" fig12_bem_sk_c1_eps0.3
 run_all second
 echo "# a comment" >>"$tmp/repo/validation/cases/fig05_07_08_09_nh_capsule_eps_sweep.toml"
-expect "fig05 case file changed" fig05_bem_eps0.1 fig05_ft_eps0.1_h1.25
+expect "fig05 case file changed" fig05_bem_eps0.1 fig05_ft_eps0.1
 run_all third
 printf '\0' >>"$tmp/build/fronttrack/ftcapsule"  # another binary (trailing bytes still run)
-expect "ftcapsule binary changed" fig05_ft_eps0.1_h1.25
+expect "ftcapsule binary changed" fig05_ft_eps0.1
 run_all fourth
-grep -q '"status": "ok"' "$out/smoke/runs/fig05_ft_eps0.1_h1.25/run.json" || { echo "FAIL: rerun not ok"; fail=1; }
+grep -q '"status": "ok"' "$out/smoke/runs/fig05_ft_eps0.1/run.json" || { echo "FAIL: rerun not ok"; fail=1; }
 exit $fail
