@@ -100,6 +100,10 @@ def _release(a, solver):
 
 
 def _h_at(r, t_at):
+    """y_c at t_at: the last sample when the run ends there, else interpolated in the series."""
+    sm = r.get("summary", {})
+    if finite(sm.get("t_end")) and abs(sm["t_end"] - t_at) < 1e-6:
+        return sm["final"]["yc"]
     t, y = r["series"]["t"], r["series"]["yc"]
     if not t or t[-1] < t_at - 1e-6:
         return None
@@ -117,7 +121,7 @@ def h_t50(a, c, solver):
         return untestable("no release from h0 = 1.2" + extra)
     h = _h_at(r, 50)
     if h is None:
-        return untestable(f"run ends at t′ = {r['series']['t'][-1]:g}" + extra)
+        return untestable(f"run ends at t′ = {r['summary'].get('t_end', 0):g}" + extra)
     return result(h, within(h, c["claimed"], c["tol"]), 1, 0, f"h/a at t′ = 50, {r['id']}{extra}")
 
 
