@@ -52,7 +52,7 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
   const StepGuard guard(d);
   Evaluation e;
   d.evaluate(start, e, true);
-  TankTreadingTracker tt(TankTreadingTracker::pick_marker(e.x, centroid(e.x, d.mesh().tri)));
+  HeldPeriod tt(c.run.turns, !c.is_drop(), e.x, centroid(e.x, d.mesh().tri));
   SteadinessMonitor monitor(c.run.tolerance);
   QuasiSteadyRow row;
   row.tank_treading_period = NAN;
@@ -64,13 +64,13 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
     const DiagnosticsSample s = make_sample(t, d.mesh(), ev.x, ev.F, ev.u, d.particle().viscosity_ratio(),
                                             c.flow.shear_rate);
     hdf5_locked([&] { out->append(s); });
-    if (!c.is_drop()) tt.sample(t, ev.x, Vec3(s.xc, s.yc, s.zc));
     row.h = s.yc, row.v_lat = s.vy, row.v_slip = s.v_slip, row.D = s.D, row.phi = s.phi;
     row.S_mem = s.S_mem;
     row.S_vrat = s.S_vrat;
     row.v_lat_isolated = s.vy, row.v_slip_isolated = s.v_slip;  // the BEM's problem is isolated
-    if (monitor.add(t, s.D, s.phi, s.vy, s.v_slip)) row.converged = true;
-    return !row.converged;
+    // run.turns: a steady capsule may go on for its tank-treading turns (HeldPeriod).
+    const bool steady = !tt.steady() && monitor.add(t, s.D, s.phi, s.vy, s.v_slip);
+    return !tt.sample(t, ev.x, Vec3(s.xc, s.yc, s.zc), steady);
   };
   const auto on_step = [&](const Evaluation& ev, const Points& x_next, double t, double dt) {
     check_state(c, d, ev, t);
@@ -91,8 +91,8 @@ QuasiSteadyRow one_height(const Case& base, double h, const std::filesystem::pat
     write_row(e, t_last);
   }
   start = e.x;
-  // The tank-treading period needs at least one full turn; the last one is the most steady.
-  if (!tt.periods().empty()) row.tank_treading_period = tt.periods().back();
+  row.converged = tt.steady();
+  row.tank_treading_period = tt.period();  // run.turns: see HeldPeriod
   if (!quiet)
     std::fprintf(stderr, "h = %.3f: %s at t = %.2f, D = %.4f, V_lat = %.5f, V_slip = %.5f; %s\n", h,
                  row.converged ? "steady" : "NOT steady", monitor.last_time(), row.D,
