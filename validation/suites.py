@@ -14,6 +14,8 @@ import sys
 import tomllib
 from dataclasses import dataclass, field
 
+import cost_model
+
 CASES = "validation/cases"
 
 
@@ -251,6 +253,9 @@ def estimate_seconds(run, case_values):
     """Estimated single-thread seconds of a run; case_values: the case file's defaults that a
     run's overrides do not replace (mode, heights, t_end, mesh level, cells, λ)."""
     v = {**case_values, **{k: str(x) for k, x in run.sets.items()}}
+    calibrated = cost_model.estimate(run.solver, v)
+    if calibrated is not None:
+        return calibrated
     t_end = float(v.get("run.t_end", 50))
     level = int(v.get("particle.mesh_level", 5))
     lam = float(v.get("particle.viscosity_ratio", 1))
@@ -287,16 +292,21 @@ def job_resources(run, case_values, max_threads=1, attempt=1):
 
 
 def _list(suite, root):
-    total = 0.0
+    total, guessed = 0.0, 0
     print(f"{'run':<36} {'solver':<11} {'est. s':>8} {'threads':>7} {'MB':>6} {'min':>5}  overrides")
     for r in runs(suite):
         cv = case_values(root, r.case)
         s = estimate_seconds(r, cv)
         threads, mem, minutes = job_resources(r, cv)
         total += s
+        v = {**cv, **{k: str(x) for k, x in r.sets.items()}}
+        basis = "" if cost_model.estimate(r.solver, v) is not None else "  [guessed]"
+        guessed += bool(basis)
         print(f"{r.id:<36} {r.solver:<11} {s:8.0f} {threads:7d} {mem:6d} {minutes:5d}  "
-              f"{' '.join(r.overrides())}")
-    print(f"{len(runs(suite))} runs, estimated {total / 60:.1f} core-minutes")
+              f"{' '.join(r.overrides())}{basis}")
+    print(f"{len(runs(suite))} runs, estimated {total / 60:.1f} core-minutes; "
+          f"{guessed} from the guessed model (classes never measured: "
+          f"python3 validation/cost_model.py calibrate ... --measure {suite})")
 
 
 if __name__ == "__main__":
