@@ -67,6 +67,10 @@ endif()
 # python3 with numpy, matplotlib and h5py (scripts/setup.sh).
 find_program(CAPS_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(CAPS_SNAKEMAKE snakemake)
+if(CAPS_PYTHON3)
+  add_test(NAME Validation.cost_model
+           COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_cost_model.py)
+endif()
 if(CAPS_PYTHON3 AND CAPS_SNAKEMAKE AND TARGET caps_analyze AND TARGET bemcapsule AND TARGET ftcapsule)
   add_test(NAME Validation.smoke
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/smoke_suite.sh ${CAPS_PYTHON3} ${PROJECT_BINARY_DIR} ${CAPS_SNAKEMAKE})
