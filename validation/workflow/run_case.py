@@ -95,10 +95,12 @@ def main():
            "command": " ".join(cmd), "threads": threads,
            "resumed": resume, "attempts": (prev.get("attempts", 1) + 1) if resume else 1,
            "wall_s": prev.get("wall_s", 0.0) if resume else 0.0,
+           "cpu_s": prev.get("cpu_s", 0.0) if resume else 0.0,
            "slurm_job_id": os.environ.get("SLURM_JOB_ID", "")}
     write_json(attempt_path, rec)
 
     t0 = time.monotonic()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     with open(os.path.join(d, "stdout.txt"), "ab") as so, open(os.path.join(d, "stderr.txt"), "ab") as se:
         # The solver stays in this process group, where a terminal's Ctrl-C and Slurm's signals
@@ -115,6 +117,8 @@ def main():
         signal.signal(signal.SIGTERM, forward)
         rc = p.wait()
     rec["wall_s"] += time.monotonic() - t0
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)  # the solver's user + system time
+    rec["cpu_s"] += (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     rec["exit_code"] = rc
     rec["max_rss_mb"] = round(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1)
     rec["message"] = last_line(os.path.join(d, "stderr.txt")) if rc != 0 else ""
