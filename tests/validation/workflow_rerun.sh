@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/repo/validation/results" "$tmp/build/bem" "$tmp/build/fronttrack" "$tmp/build/validation/analysis"
-cp -r "$root/validation/Snakefile" "$root/validation/workflow" "$root/validation/suites.py" \
+cp -r "$root/validation/Snakefile" "$root/validation/workflow" "$root/validation/suites.py" "$root/validation/cost_model.py" \
       "$root/validation/cases" "$root/validation/report_sections" "$root/validation/make_report.py" \
       "$tmp/repo/validation/"
 cp "$root"/validation/results/*.h5 "$tmp/repo/validation/results/"
