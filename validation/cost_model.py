@@ -193,6 +193,7 @@ def _measure(suite, known, workdir):
             sets = {**r.sets, "run.t_end": t, "run.mode": "transient",
                     "run.snapshot_interval": 0}
             sets.pop("run.heights", None)
+            sets.pop("run.turns", None)
             cmd = [os.path.join(ROOT, "build", "bem" if r.solver == "bemcapsule" else "fronttrack",
                                 r.solver), "run", os.path.join(ROOT, r.case), "--out", out,
                    "--quiet", "--threads", "1"]
