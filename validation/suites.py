@@ -46,6 +46,10 @@ class Resolution:
     conv_ft_cells: tuple     # grid convergence (TOML arrays, on 10 × 10 × 5)
     t_min: float             # analysis: end of the release transient
     window: float            # analysis: averaging window at a crossing
+    # (λ, h0, t_end, cells) of one front-tracking λ ≠ 1 release, or None: the smoke suite's run
+    # that lasts long enough (≈ 12 s) for the Slurm test to requeue its job mid-run and resume it
+    # from its checkpoint (tests/validation/slurm_smoke.sh)
+    ft_lambda_release: tuple = None
     fit_args: str = ""       # analysis: caps_analyze's fit rules (default: steady held points,
                              # 4 heights spanning a factor 2, 5 λ)
 
@@ -57,7 +61,7 @@ RESOLUTION = {
         ft_starts=(1.25,), transient_t=6.0, eps=(0.1, 0.6), ca=(0.1,),
         heights="[1.5, 2.0, 3.0]", lambdas=(2.0, 4.0), lambda_heights="[1.5, 2.0, 3.0]",
         ft_drop_heights="[1.5, 3.0]",
-        ft_lambda_runs=((4.0, 1.5),),
+        ft_lambda_runs=((4.0, 1.5),), ft_lambda_release=(4.0, 1.25, 30.0, "[48, 30, 24]"),
         beta_eps=(), law_eps=(0.3,),
         conv_bem_levels=(1, 2), conv_ft_cells=("[16, 16, 8]", "[24, 24, 12]"),
         t_min=2.0, window=1.0,
@@ -196,6 +200,11 @@ def runs(suite):
             out.append(Run(f"fig10_ft_eps0.1_lam{L}_h{_num(h)}", "fig10_11", case, "ftcapsule",
                            {**ft_held, "particle.capillary": 0.1, "particle.viscosity_ratio": lam,
                             "run.heights": f"[{h}]"}))
+        if r.ft_lambda_release and r.ft_lambda_release[0] == lam:
+            _, h0, t, cells = r.ft_lambda_release
+            out.append(Run(f"fig10_ft_eps0.1_lam{L}_h{_num(h0)}", "fig10_11", case, "ftcapsule",
+                           {**ft, "particle.capillary": 0.1, "particle.viscosity_ratio": lam,
+                            "particle.h0": h0, "run.t_end": _num(t), "fronttrack.cells": cells}))
         for e in sorted(set((0.3,) + tuple(r.beta_eps)) - {0.1}):
             out.append(Run(f"fig10_bem_eps{_num(e)}_lam{L}_h1.5", "fig10_11", case, "bemcapsule",
                            {**bem, "run.heights": "[1.5]", "particle.capillary": e,
