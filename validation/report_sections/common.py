@@ -57,7 +57,10 @@ def draw(ax, rps, x, y, color, marker, label=None, line=True, ms=5, **kw):
     from failed runs ×; one legend entry per call. x, y: functions of (run, point)."""
     groups = {"steady": [], "unsteady": [], "failed": [], "release": []}
     for r, p in rps:
-        xv, yv = x(r, p), y(r, p)
+        try:
+            xv, yv = x(r, p), y(r, p)
+        except ZeroDivisionError:  # a failed run's empty row (h = 0): nothing to draw
+            continue
         if xv is None or yv is None or not (math.isfinite(xv) and math.isfinite(yv)):
             continue
         groups[point_status(r, p)].append((xv, yv))

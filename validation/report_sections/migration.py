@@ -17,7 +17,7 @@ def stresslet(rep):
                        by=("capillary", "lambda"))
         es = [e for (_, e, _) in g]
         for (k, e, lam), rps in g.items():
-            allx += [p["S22_a_over_h2"] for _, p in rps]
+            allx += [p["S22_a_over_h2"] for _, p in rps if p["S22_a_over_h2"] is not None]
             c = pcolor(e, es)
             draw(ax[axi], rps, lambda r, p: p["S22_a_over_h2"], lambda r, p: p["v_lat"], c, MK[(k, typ)],
                  f"{LABEL[k]} {e:g}" if lam == 1 else None, False)
