@@ -16,12 +16,12 @@
 
 namespace caps::ft {
 
-namespace {
-
 std::mutex& planner_mutex() {
   static std::mutex m;
   return m;
 }
+
+namespace {
 
 void check_kind(Loc loc, Bc bc) {
   if (loc == Loc::YFace && bc != Bc::Dirichlet)

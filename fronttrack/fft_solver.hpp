@@ -30,6 +30,7 @@
 // thread-safe: construction and destruction are serialised by a mutex here, but must not race
 // with FFTW planning done elsewhere without that mutex.
 #include <memory>
+#include <mutex>
 
 #include "grid.hpp"
 #include "walls.hpp"
@@ -49,6 +50,9 @@ enum class Planning { Estimate, Measure };
 // phi and out must be distinct fields of the right plane count.
 void apply_operator(Loc loc, Bc bc, double a, double b, const Field& phi, Field& out,
                     double g_bottom = 0.0, double g_top = 0.0);
+
+// Serialises FFTW planning (plan creation and destruction) across the solvers of this library.
+std::mutex& planner_mutex();
 
 class FftSolver {
  public:

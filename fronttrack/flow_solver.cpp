@@ -28,7 +28,20 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
       phi_(g, g.ny),
       rhs_p_(g, g.ny),
       adv_work_(g),
-      u_ext_(g) {}
+      u_ext_(g) {
+  if (implicit_base()) {
+    shear_u_ = std::make_unique<ShearHelmholtz>(g, Loc::Centre, props.U_top);
+    shear_v_ = std::make_unique<ShearHelmholtz>(g, Loc::YFace, props.U_top);
+  }
+}
+
+void FlowSolver::solve_component(int c, double a, double b, const Field& rhs, Field& x,
+                                 double g_top) {
+  if (implicit_base())
+    (c == 1 ? *shear_v_ : *shear_u_).solve(a, b, 0.5 * props_.rho, rhs, x, 0.0, g_top);
+  else
+    (c == 1 ? solve_v_ : solve_u_).solve(a, b, rhs, x, 0.0, g_top);
+}
 
 void FlowSolver::set_couette() {
   for (int j = 0; j < g_.ny; ++j)
@@ -50,6 +63,10 @@ void FlowSolver::set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, d
   mu_ = mu_np1;
   viscous_tol_ = tolerance;
   scheme_ = scheme;
+  if (mu_ && scheme_ == ViscousScheme::ConjugateGradient && implicit_base())
+    throw std::invalid_argument(
+        "FlowSolver: the implicit base-flow advection is built for the semi-implicit viscous "
+        "scheme only");
   if (mu_ && !stress_div_) stress_div_ = std::make_unique<StressDivergence>(g_);
   if (mu_ && scheme_ == ViscousScheme::ConjugateGradient && !viscous_solve_)
     viscous_solve_ = std::make_unique<ViscousSolve>(g_);
@@ -60,6 +77,7 @@ void FlowSolver::step(double dt, const Velocity& f) {
   {
     Stopwatch sw(timers.advection);
     advection(u, N_, adv_work_);
+    if (implicit_base()) add_base_advection(u, props_.U_top, -1.0, N_);  // N − L_U u
   }
   if (!have_history) {  // first step: forward Euler advection (AB2 with Nⁿ⁻¹ = Nⁿ)
     N_prev = N_;
@@ -125,9 +143,9 @@ void FlowSolver::predict_uniform(double a, double r, const Velocity& f) {
   const double b = 0.5 * props_.mu, U = props_.U_top;
   assemble_rhs(2.0 * a, r, nullptr, f);
   add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
-  solve_u_.solve(a, b, rhs_.u, lap_.u, 0.0, 2.0 * U);
-  solve_v_.solve(a, b, rhs_.v, lap_.v);
-  solve_u_.solve(a, b, rhs_.w, lap_.w);
+  solve_component(0, a, b, rhs_.u, lap_.u, 2.0 * U);
+  solve_component(1, a, b, rhs_.v, lap_.v);
+  solve_component(2, a, b, rhs_.w, lap_.w);
   for (auto [phi, x] : {std::pair{&lap_.u, &u.u}, std::pair{&lap_.v, &u.v}, std::pair{&lap_.w, &u.w}}) {
     const std::size_t n = x->data.size();
     const double* pc = phi->data.data();
@@ -195,12 +213,16 @@ void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
 #pragma omp parallel for schedule(static)
     for (std::size_t m = 0; m < n; ++m) l[m] = 0.5 * l[m] + 0.5 * sc[m] - a * xe[m];
   }
+  if (implicit_base()) {  // − (ρ/2) L_U (ũ + uⁿ): the Crank–Nicolson half of L_U, with φ = u* − ũ
+    add_base_advection(u_ext_, U, -0.5 * props_.rho, lap_);
+    add_base_advection(u, U, -0.5 * props_.rho, lap_);
+  }
   assemble_rhs(a, r, &lap_, f);
   pressure_extrapolation(r);
   add_gradient(p, -1.0, rhs_);
-  solve_u_.solve(a, b0, rhs_.u, u.u);
-  solve_v_.solve(a, b0, rhs_.v, u.v);
-  solve_u_.solve(a, b0, rhs_.w, u.w);
+  solve_component(0, a, b0, rhs_.u, u.u);
+  solve_component(1, a, b0, rhs_.v, u.v);
+  solve_component(2, a, b0, rhs_.w, u.w);
   Field* uo[3] = {&u.u, &u.v, &u.w};
   for (int c = 0; c < 3; ++c) {
     const std::size_t n = uo[c]->data.size();

@@ -25,6 +25,13 @@
 //     where μ < μ₀. μ₀ < μ_max would be unstable (β > 1), hence the bound.
 //   ConjugateGradient: the implicit half solved exactly (to the tolerance) by preconditioned
 //     conjugate gradients (viscous_solve.hpp), 14–23 iterations of three FFT solves at λ = 0.2–5.
+// Base-flow advection (FluidProperties::base, shear_helmholtz.hpp): the part of Nⁿ linear in the
+// Couette profile, L_U u = U(y) δ₂ₓ u, may be taken out of the Adams–Bashforth term and made
+// Crank–Nicolson, (ρ/2) L_U (u* + uⁿ), inside the same direct solve (Implicit):
+//        (ρ/Δt − (μ/2)∇² + (ρ/2)L_U) u* = (ρ/Δt − (ρ/2)L_U) uⁿ − ρ AB2(N − L_U u) − ∇pⁿ + (μ/2)∇²uⁿ + f.
+// Crank–Nicolson is neutral for the imaginary eigenvalues of L_U, so the step has no limit from
+// U_top; the explicit rest moves with the disturbance |u − U|. Second order, as before. Built
+// for uniform μ and the SemiImplicit scheme (the constant-coefficient operator gains L_U).
 // The rotational pressure update uses the local cell-centre μⁿ⁺¹, pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*
 // (exact for uniform μ, a consistent O(Δt) pressure correction otherwise).
 #include <memory>
@@ -34,14 +41,19 @@
 #include "operators.hpp"
 #include "step_timers.hpp"
 #include "viscosity.hpp"
+#include "shear_helmholtz.hpp"
 #include "viscous_solve.hpp"
 
 namespace caps::ft {
+
+// How the advection by the Couette profile U(y) = U_top y/L_y is stepped (header comment).
+enum class BaseAdvection { Explicit, Implicit };
 
 struct FluidProperties {
   double rho = 0.05;   // ρ = Re in the units of the notes
   double mu = 1.0;
   double U_top = 10.0; // top-wall speed γ̇ L_y
+  BaseAdvection base = BaseAdvection::Explicit;
 };
 
 enum class ViscousScheme { SemiImplicit, ConjugateGradient };
@@ -56,6 +68,7 @@ class FlowSolver {
   // Variable viscosity for the following steps: μⁿ and μⁿ⁺¹ of each step (nullptr: the uniform μ
   // of the properties). The objects must outlive their use; their values change between steps.
   // tolerance: the relative residual of the ConjugateGradient scheme (unused by SemiImplicit).
+  // Throws std::invalid_argument for ConjugateGradient with BaseAdvection::Implicit (not built).
   void set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, double tolerance = 1e-9,
                      ViscousScheme scheme = ViscousScheme::SemiImplicit);
   // Iterations of the last step's viscous solve (λ ≠ 1): conjugate-gradient iterations, or 1
@@ -77,6 +90,10 @@ class FlowSolver {
   Grid g_;
   FluidProperties props_;
   FftSolver solve_u_, solve_v_, solve_p_;
+  std::unique_ptr<ShearHelmholtz> shear_u_, shear_v_;  // BaseAdvection::Implicit: u and w, v
+  bool implicit_base() const { return props_.base == BaseAdvection::Implicit; }
+  // The predictor's direct solve of one component: (a − b∇² [+ (ρ/2)L_U]) x = rhs.
+  void solve_component(int c, double a, double b, const Field& rhs, Field& x, double g_top = 0.0);
   Velocity N_, rhs_, lap_;
   Field div_, phi_, rhs_p_;
   AdvectionWork adv_work_;

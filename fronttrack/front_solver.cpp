@@ -27,7 +27,9 @@ Kernel kernel_of(const std::string& name) {
 FluidProperties fluid_of(const Case& c) {
   // Units of the notes: a = γ̇ = μ_m = 1 ⇒ ρ = Re (Re = ρ γ̇ a²/μ_m).
   const double a = c.particle.radius, g = c.flow.shear_rate;
-  return FluidProperties{c.flow.reynolds / (g * a * a), 1.0, g * c.fronttrack.domain[1]};
+  return FluidProperties{c.flow.reynolds / (g * a * a), 1.0, g * c.fronttrack.domain[1],
+                         c.fronttrack.base_advection == "explicit" ? BaseAdvection::Explicit
+                                                                   : BaseAdvection::Implicit};
 }
 
 Case resolve_box_start(const Case& c) {
@@ -54,6 +56,7 @@ FrontSolver::FrontSolver(const Case& c)
     update_viscosity(X, *mu_np1_);
     const double lambda = particle_.viscosity_ratio();
     const bool semi = std::max(lambda, 1.0 / lambda) <= kSemiImplicitMaxContrast;
+    // check_geometry refuses the implicit base-flow advection with the conjugate-gradient scheme.
     flow_.set_viscosity(mu_n_.get(), mu_np1_.get(), c.fronttrack.viscous_tolerance,
                         semi ? ViscousScheme::SemiImplicit : ViscousScheme::ConjugateGradient);
   }
@@ -141,11 +144,20 @@ void FrontSolver::sample_state(Points& F, Points& U) const {
               flow_.u, U, flow_.properties().U_top);
 }
 
+double FrontSolver::advective_speed() const {
+  const FluidProperties& fp = flow_.properties();
+  if (fp.base == BaseAdvection::Explicit) return std::max(max_speed(flow_.u), fp.U_top);
+  // The explicit terms move with the disturbance; the front with U(y) + the disturbance.
+  double ymax = 0.0;
+  for (const Vec3& x : X) ymax = std::max(ymax, x.y());
+  const double du = max_disturbance_speed(flow_.u, fp.U_top);
+  return std::max(fp.U_top * ymax / flow_.grid().Ly + du, 1e-12);
+}
+
 double FrontSolver::automatic_dt() const {
   const Grid& g = flow_.grid();
   const double h = std::min({g.dx(), g.dy(), g.dz()});
-  const double umax = std::max(max_speed(flow_.u), flow_.properties().U_top);
-  const double adv = case_.fronttrack.cfl * h / umax;
+  const double adv = case_.fronttrack.cfl * h / advective_speed();
   // Membrane limit on the grid scale: the front cannot resolve finer than the kernel width.
   const double mem = case_.fronttrack.safety * kMembraneStability * particle_.damping_factor() *
                      particle_.relaxation_time(std::max(h, particle_.shortest_edge()));

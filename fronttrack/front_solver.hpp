@@ -34,6 +34,9 @@ class FrontSolver {
   // Forces and interpolated velocities at the current X (for diagnostics).
   void sample_state(Points& F, Points& U) const;
   double automatic_dt() const;
+  // The speed of the advective CFL limit: max(|u|, U_top) with the explicit base-flow advection;
+  // with the implicit one max |u − U(y)| + U(y) at the front's highest point (front_solver.cpp).
+  double advective_speed() const;
   // Where the force is spread and the velocity interpolated: X − rΔ n (outward node normals n,
   // r = fronttrack.retraction, Δ the smallest spacing); the nodes themselves stay at X. With
   // r > 0 the stresslet the fluid feels is Σ F ⊗ (X − rΔ n − x_c): the diagnostics report it.

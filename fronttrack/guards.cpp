@@ -28,6 +28,12 @@ void check_geometry(const Case& c, const std::string& source) {
   const Grid g = grid_of(c);
   const double a = c.particle.radius, h0 = c.particle.h0;
   auto fail = [&](const std::string& what) { throw CaseError(source + ": " + what); };
+  const double lambda = c.particle.viscosity_ratio;
+  if (c.fronttrack.base_advection == "implicit" &&
+      std::max(lambda, 1.0 / lambda) > kSemiImplicitMaxContrast)
+    fail(fmt("fronttrack.base_advection: \"implicit\" is built for the semi-implicit viscous "
+             "step, viscosity contrast up to %g (λ = %g); set \"explicit\"",
+             kSemiImplicitMaxContrast, lambda));
   // The kernel spreads W/2 cells to each side (W = 3, 4, 6 points): the supports of the
   // particle and of its periodic image must not overlap, L ≥ 2a + WΔ.
   const char* axis[] = {"x", "y", "z"};
@@ -65,7 +71,7 @@ StepGuard::StepGuard(const FrontSolver& s) {
 double StepGuard::stable_dt(const FrontSolver& s) const {
   const Grid& g = s.flow().grid();
   const double h = std::min({g.dx(), g.dy(), g.dz()});
-  const double umax = std::max(max_speed(s.flow().u), s.flow().properties().U_top);
+  const double umax = s.advective_speed();
   const Particle& p = s.particle();  // the same limit as FrontSolver::automatic_dt at safety = 1
   const double mem = kMembraneStability * p.damping_factor() * p.relaxation_time(std::max(h, p.shortest_edge()));
   return std::min(h / umax, mem);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace caps::ft {
 
@@ -121,6 +122,42 @@ void advection(const Velocity& q, Velocity& N, AdvectionWork& work) {
     }
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i) N.v(i, 0, k) = N.v(i, ny, k) = 0.0;
+}
+
+void add_base_advection(const Velocity& q, double U_top, double s, Velocity& N) {
+  const Grid& g = q.u.g;
+  const double c = s * U_top / g.Ly / (2.0 * g.dx());
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= g.ny; ++j)
+    for (int k = 0; k < g.nz; ++k) {
+      // u, w at y = (j + ½)Δy (j < ny), v at y = jΔy (interior faces only).
+      if (j < g.ny) {
+        const double cu = c * (j + 0.5) * g.dy();
+        for (auto [F, O] : {std::pair{&q.u, &N.u}, std::pair{&q.w, &N.w}}) {
+          const double* P = &F->data[g.at(0, j, k)];
+          double* R = &O->data[g.at(0, j, k)];
+          for_each_periodic(g.nx, [&](int i, int im, int ip) { R[i] += cu * (P[ip] - P[im]); });
+        }
+      }
+      if (j > 0 && j < g.ny) {
+        const double cv = c * j * g.dy();
+        const double* P = &q.v.data[g.at(0, j, k)];
+        double* R = &N.v.data[g.at(0, j, k)];
+        for_each_periodic(g.nx, [&](int i, int im, int ip) { R[i] += cv * (P[ip] - P[im]); });
+      }
+    }
+}
+
+double max_disturbance_speed(const Velocity& u, double U_top) {
+  const Grid& g = u.u.g;
+  double m = 0;
+  for (int j = 0; j < g.ny; ++j) {
+    const double U = U_top * (j + 0.5) * g.dy() / g.Ly;
+    for (std::size_t n = g.at(0, j, 0); n < g.at(0, j + 1, 0); ++n)
+      m = std::max({m, std::abs(u.u.data[n] - U), std::abs(u.w.data[n])});
+  }
+  for (double x : u.v.data) m = std::max(m, std::abs(x));
+  return m;
 }
 
 double max_abs_divergence(const Velocity& u) {

@@ -16,7 +16,12 @@ struct AdvectionWork {  // edge products uv, uw, vw, kept between steps
 };
 void advection(const Velocity& u, Velocity& N, AdvectionWork& work);
 void advection(const Velocity& u, Velocity& N);  // allocates its own work space
+// N += s U(y) δ₂ₓ q for each component q at its own y, U(y) = U_top y/L_y: the part of the
+// discrete advection linear in the Couette profile (shear_helmholtz.hpp derives it).
+void add_base_advection(const Velocity& q, double U_top, double s, Velocity& N);
 double max_abs_divergence(const Velocity& u);
 double max_speed(const Velocity& u);
+// max |u − U(y)|, |v|, |w|: the disturbance of the Couette flow U(y) = U_top y/L_y.
+double max_disturbance_speed(const Velocity& u, double U_top);
 
 }  // namespace caps::ft

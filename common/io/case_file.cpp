@@ -59,6 +59,7 @@ std::span<const std::string_view> law_names() {
 constexpr std::string_view kModes[] = {"transient", "quasi-steady"};
 constexpr std::string_view kKernels[] = {"cosine4", "peskin4", "roma3", "bao6"};
 constexpr std::string_view kRetractionModes[] = {"both", "spread"};
+constexpr std::string_view kBaseAdvection[] = {"implicit", "explicit"};
 
 template <class C, class F>
 void visit_keys(C& c, F&& f) {
@@ -88,6 +89,7 @@ void visit_keys(C& c, F&& f) {
   f("fronttrack", "kernel", c.fronttrack.kernel, Rule{.choices = kKernels});
   f("fronttrack", "retraction", c.fronttrack.retraction, nonneg);
   f("fronttrack", "retraction_mode", c.fronttrack.retraction_mode, Rule{.choices = kRetractionModes});
+  f("fronttrack", "base_advection", c.fronttrack.base_advection, Rule{.choices = kBaseAdvection});
   f("bem", "dt", c.bem.dt, nonneg);
   f("bem", "tolerance", c.bem.tolerance, pos);
   f("bem", "continuation", c.bem.continuation, any);

@@ -65,6 +65,10 @@ struct FrontTrackParams {
   // "both": spread from and interpolate at X − rΔn (the nodes move with the velocity there);
   // "spread": spread from X − rΔn, interpolate at the nodes X (not adjoint).
   std::string retraction_mode = "both";
+  // Advection by the Couette profile U(y) = γ̇y: "implicit" (Crank–Nicolson inside the direct
+  // solve; the CFL limit then follows the disturbance |u − U| and the front) or "explicit"
+  // (Adams–Bashforth with the rest; the limit is set by the top wall's U = γ̇L_y).
+  std::string base_advection = "implicit";
 };
 
 struct BemParams {

@@ -101,7 +101,7 @@ threads = 4
 
 TEST(CaseFile, AttributesListEveryKey) {
   const auto attrs = case_attributes(Case{});
-  EXPECT_EQ(attrs.size(), 36u);  // 33 + the law parameters C, A, psi
+  EXPECT_EQ(attrs.size(), 37u);  // 34 + the law parameters C, A, psi
   auto find = [&](const std::string& k) {
     for (const auto& [key, v] : attrs)
       if (key == k) return v;
@@ -119,6 +119,7 @@ TEST(CaseFile, AttributesListEveryKey) {
   EXPECT_EQ(find("bem.continuation"), "false");
   EXPECT_EQ(find("fronttrack.retraction"), "0.0");
   EXPECT_EQ(find("fronttrack.retraction_mode"), "both");
+  EXPECT_EQ(find("fronttrack.base_advection"), "implicit");
 }
 
 TEST(CaseFile, UnknownKeyAndTable) {

@@ -3,6 +3,7 @@
 // 1), and the per-step guard stops on a volume drift or a node moving more than a cell.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "front_solver.hpp"
@@ -74,9 +75,29 @@ TEST(FrontGuards, StableStepIsTheAutomaticStepAtUnitFactors) {
     }
 }
 
+TEST(FrontGuards, ImplicitBaseAdvectionLimitFollowsTheFrontNotTheTopWall) {
+  // Couette start (no disturbance): the limit is one cell per step at the front's highest point,
+  // Δ L_y/(U_top y_max) = 0.625/y_max with y_max ≈ h0 + a = 3.5, against Δ/U_top = 0.0625 with
+  // the explicit base-flow advection.
+  const FrontSolver s(parse_case(kCase, "c", {"fronttrack.base_advection=\"implicit\""}));
+  double ymax = 0;
+  for (const auto& x : s.X) ymax = std::max(ymax, x.y());
+  EXPECT_NEAR(ymax, 3.5, 1e-9);
+  EXPECT_DOUBLE_EQ(StepGuard(s).stable_dt(s), 0.625 / ymax);
+  const FrontSolver e(parse_case(kCase, "c", {"fronttrack.base_advection=\"explicit\""}));
+  EXPECT_DOUBLE_EQ(StepGuard(e).stable_dt(e), 0.0625);
+}
+
+TEST(FrontGuards, ImplicitBaseAdvectionNeedsTheSemiImplicitViscousStep) {
+  std::string e = geometry_error({"particle.viscosity_ratio=200"});
+  EXPECT_NE(e.find("fronttrack.base_advection"), std::string::npos) << e;
+  EXPECT_EQ(geometry_error({"particle.viscosity_ratio=200", "fronttrack.base_advection=\"explicit\""}), "");
+  EXPECT_EQ(geometry_error({"particle.viscosity_ratio=100"}), "");
+}
+
 TEST(FrontGuards, UserStepAboveTheLimitIsRefusedAtTheStart) {
-  // Δ = 0.625, U = γ̇L_y = 10: the limit is one cell per step, 0.0625.
-  const Case big = parse_case(kCase, "c", {"fronttrack.dt=0.25"});
+  // Δ = 0.625, U = γ̇L_y = 10, explicit base-flow advection: the limit is one cell per step, 0.0625.
+  const Case big = parse_case(kCase, "c", {"fronttrack.dt=0.25", "fronttrack.base_advection=\"explicit\""});
   const FrontSolver s(big);
   const StepGuard g(s);
   EXPECT_DOUBLE_EQ(g.stable_dt(s), 0.0625);
