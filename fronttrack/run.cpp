@@ -35,6 +35,13 @@ void install_signal_handlers() {
 }
 int signal_received() { return g_signal.load(); }
 
+double landing_step(double limit, double t, double t_next) {
+  const double span = t_next - t;
+  if (span <= limit) return span;
+  // 1e-9: a span that is a whole number of limits up to round-off takes that many steps.
+  return span / std::ceil(span / limit - 1e-9);
+}
+
 void check_health(const FrontSolver& s, double umax_allowed) {
   const double umax = max_speed(s.flow().u);
   if (!std::isfinite(umax) || umax > umax_allowed) {
@@ -138,7 +145,7 @@ int run(const Case& c, const RunOptions& o) {
     }
     // Land exactly on the next sampling time or t_end.
     const double limit = c.fronttrack.dt > 0 ? c.fronttrack.dt : s.automatic_dt();
-    dt = std::min({limit, next_sample - s.t, c.run.t_end - s.t});
+    dt = landing_step(limit, s.t, std::min(next_sample, c.run.t_end));
     guard.before_step(s, dt);
     X_before = s.X;
     try {

@@ -36,6 +36,11 @@ int run_quasi_steady(const Case& c, const RunOptions& o);
 // Shared by both loops: SIGINT/SIGTERM handlers, and the signal received (0: none).
 void install_signal_handlers();
 int signal_received();
+// The next step: the time to t_next (the next sample or t_end) in equal steps of at most limit.
+// Equal steps keep the step ratio r = Δtⁿ/Δtⁿ⁻¹ of the Adams–Bashforth term and of the λ ≠ 1
+// extrapolation ũ = uⁿ + r(uⁿ − uⁿ⁻¹) near 1; a short landing step followed by a full one
+// (r = 3 at Δt = 0.015 and samples 0.05 apart) made a λ = 4 run unstable (smoke suite).
+double landing_step(double limit, double t, double t_next);
 // Throws SolverError when the flow or the front is no longer finite or bounded.
 void check_health(const FrontSolver& s, double umax_allowed);
 

@@ -71,7 +71,7 @@ bool one_height(const Case& base, double h, const std::filesystem::path& dir, bo
     if (s.t >= c.run.t_end - eps_t) break;
     if (signal_received() != 0) return false;
     const double limit = c.fronttrack.dt > 0 ? c.fronttrack.dt : s.automatic_dt();
-    dt = std::min({limit, next_sample - s.t, c.run.t_end - s.t});
+    dt = landing_step(limit, s.t, std::min(next_sample, c.run.t_end));
     guard.before_step(s, dt);
     const Points X_before = s.X;
     try {

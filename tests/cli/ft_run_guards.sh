@@ -135,7 +135,12 @@ expect 2 "fronttrack.dt" run "$tmp/case.toml" --quiet --out "$tmp/dt" --set fron
 [ ! -e "$tmp/dt" ] || bad "the refused run wrote into its folder"
 
 # 9. A run that fails (λ = 1e5: the viscous solve cannot converge) exits 3; its rows are valid.
-expect 3 "run failed" run "$tmp/case.toml" --quiet --out "$tmp/fail" --set particle.viscosity_ratio=1e5
+# The conjugate-gradient scheme of such a contrast needs the explicit base-flow advection; with the
+# implicit one (the default) the case is refused at the start.
+expect 2 "fronttrack.base_advection" run "$tmp/case.toml" --quiet --out "$tmp/refused" --set particle.viscosity_ratio=1e5
+[ ! -e "$tmp/refused" ] || bad "the refused run wrote into its folder"
+expect 3 "run failed" run "$tmp/case.toml" --quiet --out "$tmp/fail" --set particle.viscosity_ratio=1e5 \
+  --set 'fronttrack.base_advection="explicit"'
 "$py" - "$tmp/fail/diagnostics.h5" <<'PY' && ok "rows of the failed run are valid" || bad "a bad row was written"
 import h5py, sys, numpy as np
 d = h5py.File(sys.argv[1], "r")["diagnostics"]
