@@ -7,21 +7,25 @@
 // force oscillating in time, Re = ρ = 0.05 as in the physics runs. u(T) at Δt, Δt/2, Δt/4, Δt/8
 // is compared with a run of the same scheme at Δt/64 (its error, (1/8)² of the finest one's, moves
 // an observed order by < 0.02). Δt = T/64 is in the asymptotic range (measured: the orders of
-// the velocity error are 2.00–2.02 at every pair for both schemes and λ = 5, 0.2; at Δt = T/16
-// the SemiImplicit error is still 0.2 of |u| at λ = 5) and still stiff: μ₀ K Δt/ρ ≈ 60 for the
-// shortest grid mode. Both schemes must tend to the same semi-discrete solution: their reference
-// runs agree within the reference errors.
+// the velocity error are 1.99–2.02 at every pair for both schemes and λ = 5, 0.2; at Δt = T/16
+// the SemiImplicit error is still 0.2 with |u| = 1.7 at λ = 5) and still stiff: μ₀ K Δt/ρ ≈ 60
+// (λ = 5; 12 at λ = 0.2) for the shortest grid mode. Both schemes must tend to the same
+// semi-discrete solution: their reference runs agree within the reference errors.
 //
 // The step's pressure belongs to the half step: pⁿ⁺¹ − pⁿ = φ − (μ/2)∇·u* is the Crank–Nicolson
 // increment of p(t − Δt/2) (the body force enters at tⁿ⁺½ and the pressure balances it), so
 // p(T) is compared with the reference's pressure at T − Δt/2. Read as p(T) it is first order
-// (measured orders 1.05–1.2, with uniform μ as well).
+// (measured orders 1.05–1.17, with uniform μ as well; with uniform μ and the force taken at
+// tⁿ⁺¹ instead, p(T) is second order and the velocity first). Without the pressure extrapolation
+// (p̃ = pⁿ) the velocity stays second order, but at λ = 5 the half-step pressure is 12 times less
+// accurate at T/512 and not yet asymptotic (orders 1.56–1.89): this test fails then too.
 //
 // Bound: each observed order ≥ 1.8, i.e. 2 less 10 %, the spread of a sequence that is
 // asymptotic (the measured orders lie within 0.03 of 2 for the velocity, 2.06–2.74 for the
 // half-step pressure). The bound fails a first-order scheme: with ũ = uⁿ (r = 0 in
-// predict_variable) the lagged term ½(μ₀∇² − V)(u* − ũ) is O(Δt) and the SemiImplicit velocity
-// orders measured 0.86, 0.95, 1.01 on this sequence.
+// predict_variable) the lagged term ½(μ₀∇² − V)(u* − ũ) is O(Δt): the SemiImplicit velocity
+// orders measured 0.87, 0.98, 1.06 (λ = 5) and 0.98, 1.03, 1.09 (λ = 0.2), the half-step pressure
+// ≈ 1, and the two references 1.9e-4 apart; both tests fail.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -73,7 +77,8 @@ void initial_state(FlowSolver& fs) {
       for (int i = 0; i < g.nx; ++i) fs.u.u(i, j, k) += (psi(i, j + 1, k) - psi(i, j, k)) / g.dy();
   for (int j = 1; j < g.ny; ++j)
     for (int k = 0; k < g.nz; ++k)
-      for (int i = 0; i < g.nx; ++i) fs.u.v(i, j, k) = -(psi((i + 1) % g.nx, j, k) - psi(i, j, k)) / g.dx();
+      for (int i = 0; i < g.nx; ++i)
+        fs.u.v(i, j, k) = -(psi((i + 1) % g.nx, j, k) - psi(i, j, k)) / g.dx();
 }
 
 // f(t) = F sin(ω t) sin(πy/L_y) (cos(2πz/L_z), 0, sin(2πx/L_x)): not divergence-free, so the
@@ -118,7 +123,8 @@ Run integrate(double lambda, ViscousScheme scheme, int steps, int keep) {
 double max_diff(const Velocity& a, const Velocity& b) {
   double e = 0;
   for (auto [x, y] : {std::pair{&a.u, &b.u}, std::pair{&a.v, &b.v}, std::pair{&a.w, &b.w}})
-    for (std::size_t m = 0; m < x->data.size(); ++m) e = std::max(e, std::abs(x->data[m] - y->data[m]));
+    for (std::size_t m = 0; m < x->data.size(); ++m)
+      e = std::max(e, std::abs(x->data[m] - y->data[m]));
   return e;
 }
 
@@ -128,7 +134,8 @@ double max_diff_zero_mean(const Field& a, const Field& b) {
   for (std::size_t m = 0; m < a.data.size(); ++m) d += a.data[m] - b.data[m];
   d /= static_cast<double>(a.data.size());
   double e = 0;
-  for (std::size_t m = 0; m < a.data.size(); ++m) e = std::max(e, std::abs(a.data[m] - b.data[m] - d));
+  for (std::size_t m = 0; m < a.data.size(); ++m)
+    e = std::max(e, std::abs(a.data[m] - b.data[m] - d));
   return e;
 }
 
