@@ -43,14 +43,18 @@ void StepGuard::check(const Evaluation& e, const Points& x_next, double t, doubl
   double worst = 0;  // the largest change beyond the shear's share, in shortest edges
   for (const auto& ed : m.edges()) {
     const Vec3 change = (x_next[ed[0]] - e.x[ed[0]]) - (x_next[ed[1]] - e.x[ed[1]]);
-    const double beyond = (change.norm() - strain * (e.x[ed[0]] - e.x[ed[1]]).norm()) / l_min;
+    // Against the nearer of two references (guards.hpp): no motion, and the change that the
+    // start velocities foresee.
+    const Vec3 unforeseen = change - dt * (e.w[ed[0]] - e.w[ed[1]]);
+    const double c = std::fmin(change.norm(), unforeseen.norm());  // NaN only if the change is
+    const double beyond = (c - strain * (e.x[ed[0]] - e.x[ed[1]]).norm()) / l_min;
     if (!(beyond <= worst)) worst = beyond;  // a NaN stays
   }
   if (!(worst <= kMaxEdgeChange)) {
     char buf[240];
     std::snprintf(buf, sizeof buf, "t = %.4g: an edge changed by %.3g shortest edges in one step "
-                  "beyond the shear (bound %.2g): the step went unstable; reduce bem.dt", t,
-                  worst, kMaxEdgeChange);
+                  "beyond the shear and its start velocity's (bound %.2g): the step went unstable; "
+                  "reduce bem.dt", t, worst, kMaxEdgeChange);
     throw SolverError(buf);
   }
 }

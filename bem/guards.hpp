@@ -4,7 +4,8 @@
 //     step, and at most kMaxSteps steps (t_end = 1e300 would overflow the step counter);
 //   - every step, before the row of its start time is written (SolverError, exit 3): the
 //     volume drift (common/diagnostics/volume_guard.hpp) and the change of any edge vector
-//     in one step against the shortest edge and the shear over the step.
+//     in one step (beyond what its start velocity foresees) against the shortest edge and the
+//     shear over the step.
 #include "dynamics.hpp"
 #include "io/case_file.hpp"
 
@@ -24,6 +25,19 @@ inline constexpr double kMaxEdgeChange = 0.1;  // × the shortest edge of the in
 // times its length (the largest edge velocity gradient is 1.0 γ̇, BemPhysicsStability), which
 // the bound allows twice over on top of kMaxEdgeChange.
 inline constexpr double kMaxEdgeStrain = 2.0;  // × γ̇Δt × the edge's length
+// The change of an edge vector is measured from the nearer of two references: no motion, and
+// Δt (w_a − w_b), the change that the start velocities of its ends foresee. A drop's mesh has
+// fast, smooth local motions (a short edge swinging round as the tension evens the mesh out):
+// in the held Ca = 0.3 drop (642 nodes, h = 1.5) an edge of 0.56 shortest edges swings at
+// 3.4 shortest edges per 1/γ̇ near t = 6.2, at the fixed automatic step (1/60) as at the
+// adaptive one (0.05, 3.5); Ca = 0.2, λ = 0.5: up to 5.6 at the fixed step. That is 0.18
+// shortest edges per adaptive step, 0.11 beyond the shear's allowance, which stopped both runs;
+// what the start velocity does not foresee is at most 0.035 (Ca = 0.3) and 0.043 (λ = 0.5,
+// up to 17 stages) shortest edges a step. An unstable step is not foreseen: for Heun beyond
+// its limit (R = 1 + z + z²/2 > 1 at z = Δtλ < −2) the unforeseen part R − 1 − z exceeds the
+// change R − 1, so the change itself decides as before (a Ca = 0.05 drop at 12 × the automatic
+// step: unforeseen 0.11, 0.18, 0.31, 0.56, 1.2, 1.9, stopped at the same step). The change
+// reference also keeps the stiff modes that an RKC step damps (|R| ≤ 1, z ≪ −1) passing.
 
 // Throws CaseError when bem.dt is too large or the run needs too many steps.
 void check_steps(const Case& c);

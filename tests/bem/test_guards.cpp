@@ -9,6 +9,8 @@
 #include "guards.hpp"
 #include "io/case_file.hpp"
 #include "run.hpp"
+#include "state_check.hpp"
+#include "time_stepper.hpp"
 
 using namespace caps;
 using namespace caps::bem;
@@ -91,4 +93,89 @@ TEST(BemGuards, StepGuardStopsOnVolumeDriftAndJumpingEdges) {
   }
   for (auto& p : shrunk.x) p = Vec3(0, 1.5, 0) + (0.98 / 0.95) * (p - Vec3(0, 1.5, 0));
   EXPECT_NO_THROW(guard.check(shrunk, shrunk.x, 2.0, 0.0));  // −6%: within the bound
+}
+
+namespace {
+
+// A held drop at h = 1.5 from the sphere with the run's per-step checks (bem.dt = 0: adaptive,
+// the output interval caps its step); the first error, empty when the run reached t_end.
+std::string drop_run(double capillary, int level, double dt, double t_end, double interval) {
+  Case c;
+  c.particle.type = "drop";
+  c.particle.mesh_level = level;
+  c.particle.h0 = 1.5;
+  c.particle.capillary = capillary;
+  c.bem.dt = dt;
+  c.run.t_end = t_end;
+  c.run.output_interval = interval;
+  const Dynamics d(c);
+  TimeStepper stepper(d, true);
+  const StepGuard guard(d);
+  Evaluation e;
+  d.evaluate(d.mesh().x, e, true);
+  try {
+    for (long k = 0; k < stepper.samples(); ++k)
+      stepper.advance(e, k * c.run.output_interval, (k + 1) * c.run.output_interval,
+                      [&](const Evaluation& ev, const Points& xn, double t, double h) {
+                        check_state(c, d, ev, t);
+                        guard.check(ev, xn, t, h);
+                        return true;
+                      });
+  } catch (const SolverError& err) {
+    return err.what();
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST(BemGuards, DropEdgeMovingWithItsStartVelocityPasses) {
+  // A drop's mesh has fast, smooth local motions: in the held Ca = 0.3 drop (642 nodes) an edge
+  // swings at 3.4 shortest edges per 1/γ̇, and in the Ca = 0.2, λ = 0.5 drop at up to 5.6, at the
+  // fixed automatic step as at the adaptive one (guards.hpp). Over a step of 0.05 that is 0.25
+  // shortest edges, beyond the shear's 0.1 + 2γ̇Δt × the edge; the start velocity foresees it.
+  Case c = small_case();
+  c.particle.type = "drop";
+  const Dynamics d(c);
+  const StepGuard guard(d);
+  const double l_min = d.particle().shortest_edge(), dt = 0.05;
+  Evaluation e;
+  d.evaluate(d.mesh().x, e);
+  Evaluation fast = e;
+  fast.w[5] += Vec3(0, 5.0 * l_min, 0);  // node 5 at 5 shortest edges per 1/γ̇ across
+  Points next = fast.x;
+  for (std::size_t n = 0; n < next.size(); ++n) next[n] += dt * fast.w[n];
+  EXPECT_NO_THROW(guard.check(fast, next, 0.0, dt));
+  // Second order on top (1% of the step's change per node): still foreseen.
+  for (std::size_t n = 0; n < next.size(); ++n) next[n] += 0.01 * dt * fast.w[n];
+  EXPECT_NO_THROW(guard.check(fast, next, 0.0, dt));
+  // The same displacement where the start velocity does not show it is a jump: stopped.
+  EXPECT_THROW(guard.check(e, next, 0.0, dt), SolverError);
+  // And a jump of a fifth of the shortest edge that the velocity does not foresee, also on
+  // top of the fast motion.
+  next[17] += Vec3(0.2 * l_min, 0, 0);
+  EXPECT_THROW(guard.check(fast, next, 0.0, dt), SolverError);
+}
+
+TEST(BemGuards, DropUnstableStepIsStopped) {
+  // Heun steps of a Ca = 0.05 drop (162 nodes) at 12 × the automatic step are unstable: the
+  // change of an edge beyond its start velocity's grows 0.11, 0.18, 0.31, 0.56, 1.2, 1.9 shortest
+  // edges a step, its total change 0.06 … 0.45; the guard stops the run at t = 1 (step 9) on the
+  // edge, long before a node speed of 10³ γ̇a. At 4 × the automatic step it runs to the end.
+  const double automatic = [] {
+    Case c;
+    c.particle.type = "drop";
+    c.particle.mesh_level = 2;
+    c.particle.capillary = 0.05;
+    return Dynamics(c).automatic_dt();
+  }();
+  const std::string unstable = drop_run(0.05, 2, 12 * automatic, 2.0, 0.5);
+  EXPECT_NE(unstable.find("an edge changed"), std::string::npos) << unstable;
+  EXPECT_EQ(drop_run(0.05, 2, 4 * automatic, 2.0, 0.5), "");
+}
+
+TEST(BemGuards, HeldCa03DropRunsThroughItsFastMeshMotion) {
+  // The suite's held Ca = 0.3 drop (642 nodes, h = 1.5, adaptive step), which the former bound
+  // stopped at t = 6.25 (0.11 shortest edges beyond the shear), runs past it.
+  EXPECT_EQ(drop_run(0.3, 3, 0.0, 6.5, 0.05), "");
 }
