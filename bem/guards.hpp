@@ -30,14 +30,15 @@ inline constexpr double kMaxEdgeStrain = 2.0;  // × γ̇Δt × the edge's lengt
 // fast, smooth local motions (a short edge swinging round as the tension evens the mesh out):
 // in the held Ca = 0.3 drop (642 nodes, h = 1.5) an edge of 0.56 shortest edges swings at
 // 3.4 shortest edges per 1/γ̇ near t = 6.2, at the fixed automatic step (1/60) as at the
-// adaptive one (0.05, 3.5); Ca = 0.2, λ = 0.5: up to 5.6 at the fixed step. That is 0.18
-// shortest edges per adaptive step, 0.11 beyond the shear's allowance, which stopped both runs;
-// what the start velocity does not foresee is at most 0.035 (Ca = 0.3) and 0.043 (λ = 0.5,
-// up to 17 stages) shortest edges a step. An unstable step is not foreseen: for Heun beyond
-// its limit (R = 1 + z + z²/2 > 1 at z = Δtλ < −2) the unforeseen part R − 1 − z exceeds the
-// change R − 1, so the change itself decides as before (a Ca = 0.05 drop at 12 × the automatic
-// step: unforeseen 0.11, 0.18, 0.31, 0.56, 1.2, 1.9, stopped at the same step). The change
-// reference also keeps the stiff modes that an RKC step damps (|R| ≤ 1, z ≪ −1) passing.
+// adaptive one (0.05: 3.5); Ca = 0.2, λ = 0.5: up to 5.6 at the fixed step. Per adaptive step
+// that is 0.18 (λ = 0.5: 0.15) shortest edges, 0.11 (0.10) beyond the shear's allowance, which
+// stopped both runs. What the start velocity does not foresee is at most 0.035 (λ = 0.5:
+// 0.078, up to 19 stages) shortest edges a step to t = 12; beyond the allowance 0 (0.054).
+// An unstable step is not foreseen: for Heun beyond its limit (R = 1 + z + z²/2 > 1 at
+// z = Δtλ < −2) the unforeseen part R − 1 − z exceeds the change R − 1, so the change itself
+// decides as before (a Ca = 0.05 drop at 12 × the automatic step: unforeseen 0.11, 0.18, 0.31,
+// 0.56, 1.2, 1.9, stopped at the same step). The no-motion reference keeps the stiff modes
+// that an RKC step damps (|R| ≤ 1 while the start velocity overshoots, z ≪ −1) passing.
 
 // Throws CaseError when bem.dt is too large or the run needs too many steps.
 void check_steps(const Case& c);
