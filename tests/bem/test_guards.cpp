@@ -162,6 +162,7 @@ TEST(BemGuards, DropUnstableStepIsStopped) {
   // change of an edge beyond its start velocity's grows 0.11, 0.18, 0.31, 0.56, 1.2, 1.9 shortest
   // edges a step, its total change 0.06 … 0.45; the guard stops the run at t = 1 (step 9) on the
   // edge, long before a node speed of 10³ γ̇a. At 4 × the automatic step it runs to the end.
+  // (bemcapsule refuses bem.dt above 1.5 × the automatic step; TimeStepper takes any.)
   const double automatic = [] {
     Case c;
     c.particle.type = "drop";
