@@ -101,10 +101,11 @@ struct Run {
   std::vector<Field> p;  // p[b]: the pressure b steps before the end (b < keep)
 };
 
-Run integrate(double lambda, ViscousScheme scheme, int steps, int keep) {
+Run integrate(double lambda, ViscousScheme scheme, int steps, int keep,
+              BaseAdvection base = BaseAdvection::Explicit) {
   Viscosity mu(kGrid);
   blob_viscosity(mu, lambda);
-  FlowSolver fs(kGrid, {kRho, 1.0, kU});
+  FlowSolver fs(kGrid, {kRho, 1.0, kU, base});
   fs.set_viscosity(&mu, &mu, 1e-12, scheme);
   initial_state(fs);
   Velocity f(kGrid);
@@ -146,14 +147,15 @@ struct Sequence {
 
 // The reference step's pressure approximates p(t − Δt_ref/2): p(T − Δt/2) is the mean of the
 // reference pressures B and B − 1 steps before the end, B = (Δt/2)/Δt_ref.
-Sequence measure(double lambda, ViscousScheme scheme, const char* name) {
+Sequence measure(double lambda, ViscousScheme scheme, const char* name,
+                 BaseAdvection base = BaseAdvection::Explicit) {
   const auto t0 = std::chrono::steady_clock::now();
   const int ref_steps = kCoarse * kRefFactor, B0 = kRefFactor / 2;
-  Run ref = integrate(lambda, scheme, ref_steps, B0 + 1);
+  Run ref = integrate(lambda, scheme, ref_steps, B0 + 1, base);
   Sequence s;
   s.u_ref = ref.u;
   for (int l = 0; l < kLevels; ++l) {
-    const Run run = integrate(lambda, scheme, kCoarse << l, 1);
+    const Run run = integrate(lambda, scheme, kCoarse << l, 1, base);
     const int B = B0 >> l;
     Field p_half = ref.p[B];
     for (std::size_t m = 0; m < p_half.data.size(); ++m)
@@ -200,4 +202,16 @@ TEST(ViscousTimeOrder, SemiImplicitIsSecondOrderAtLambdaFifth) {
   const Sequence semi = measure(0.2, ViscousScheme::SemiImplicit, "SemiImplicit");
   expect_second_order(semi.err_u, "SemiImplicit velocity");
   expect_second_order(semi.err_p_half, "SemiImplicit pressure at t − dt/2");
+}
+
+TEST(ViscousTimeOrder, SemiImplicitWithImplicitBaseAdvectionIsSecondOrderAtLambda5) {
+  // The production combination: the Couette advection Crank–Nicolson inside the same solve
+  // (flow_solver.hpp). Second order, and the same Δt → 0 limit as the explicit base advection.
+  const Sequence imp = measure(5.0, ViscousScheme::SemiImplicit, "SemiImplicit+implicit base",
+                               BaseAdvection::Implicit);
+  expect_second_order(imp.err_u, "SemiImplicit (implicit base) velocity");
+  const Sequence exp = measure(5.0, ViscousScheme::SemiImplicit, "SemiImplicit");
+  const double d = max_diff(imp.u_ref, exp.u_ref);
+  std::printf("|u_ref(implicit base) − u_ref(explicit base)| = %.3e\n", d);
+  EXPECT_LT(d, 2.0 * (imp.err_u.back() + exp.err_u.back()) / 64.0);
 }
