@@ -70,6 +70,7 @@ void BM_FftSkeleton(benchmark::State& st) {
 void BM_FrontTrackingStep(benchmark::State& st) {
   Case c = parse_case(kCase, "bench");
   c.particle.viscosity_ratio = static_cast<double>(st.range(0)) / 10.0;
+  c.fronttrack.base_advection = st.range(1) ? "implicit" : "explicit";
   ft::FrontSolver s(c);
   const double dt = s.automatic_dt();
   s.step(dt);  // warm-up: factorisations, first-touch
@@ -85,12 +86,15 @@ void BM_FrontTrackingStep(benchmark::State& st) {
   st.counters["indicator_ms"] = 1e3 * tm.indicator / n;
   st.counters["cg_iterations"] = s.flow().last_viscous_iterations;
   st.counters["threads"] = omp_get_max_threads();
+  // The automatic step at the start (Couette flow): the cost of a unit of time is step / dt.
+  st.counters["dt"] = dt;
+  st.counters["implicit_base"] = static_cast<double>(st.range(1));
 }
 
 }  // namespace
 
 BENCHMARK(BM_FftSkeleton)->UseRealTime()->Unit(benchmark::kMillisecond);
-// Argument: 10 λ (λ = 1, 0.2, 5).
-BENCHMARK(BM_FrontTrackingStep)->Arg(10)->Arg(2)->Arg(50)->UseRealTime()
+// Arguments: 10 λ (λ = 1, 0.2, 5); the base-flow advection implicit (1) or explicit (0).
+BENCHMARK(BM_FrontTrackingStep)->Args({10, 1})->Args({10, 0})->Args({2, 1})->Args({50, 1})->UseRealTime()
     ->Unit(benchmark::kMillisecond)->MinTime(5.0);
 BENCHMARK_MAIN();
