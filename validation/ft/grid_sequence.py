@@ -102,7 +102,8 @@ def kernel_table(rundir, h, bem):
     return rows, md
 
 
-def main(rundir, outdir, *bem_files):
+def sequence(rundir):
+    """Rows and the markdown table of one grid sequence (RUNDIR/n<N>, one ε, its held heights)."""
     runs = sorted((int(p.name[1:]), p) for p in pathlib.Path(rundir).glob("n*")
                   if (p / "diagnostics.h5").exists())
     if len(runs) < 3:
@@ -116,6 +117,9 @@ def main(rundir, outdir, *bem_files):
     for i, h in enumerate(q0["h"][()]):
         for name, get in QUANTITIES.items():
             cells = [n for n, _, _ in tables]
+            # Held heights of every grid: the same list, so row i is the same h in each.
+            if any(abs(float(q["h"][i]) - float(h)) > 1e-3 for _, q, _ in tables if len(q["h"]) > i):
+                sys.exit(f"grid_sequence.py: {rundir}: the grids hold different heights")
             f = [float(get(q, i)) for _, q, _ in tables]
             d = [L / n for n in cells]  # Δ/a (a = 1)
             conv = [bool(q["converged"][i]) for _, q, _ in tables]
@@ -137,16 +141,13 @@ def main(rundir, outdir, *bem_files):
                     err, how = 1.25 * abs(f[-1] - f[-2]) / ((d[-2] / d[-1]) ** p - 1.0), "GCI (Fs = 1.25)"
                 row.update(value=v, error=err, order=p, error_estimate=how)
             rows.append(row)
-    out = pathlib.Path(outdir)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "grid_sequence.json").write_text(json.dumps(rows, indent=1) + "\n")
     grids = ", ".join(f"a/{n / L:.3g}" for n in [n for n, _, _ in tables])
-    md = ["# Front-tracking grid sequence at a held height",
-          "",
+    md = ["", f"## ε = {eps:g}", "",
           f"NH capsule, λ = 1, ε = {eps}, 2562 nodes, Re = {attr(f0, 'flow.reynolds')}, box "
           f"{' × '.join(f'{x:g}' for x in attr(f0, 'fronttrack.domain'))} (a = 1), kernel "
-          f"`{attr(f0, 'fronttrack.kernel')}`; "
-          f"grids Δ = {grids}. Regenerate: `validation/ft/grid_sequence.sh OUTDIR`.",
+          f"`{attr(f0, 'fronttrack.kernel')}`, base-flow advection "
+          f"`{attr(f0, 'fronttrack.base_advection') if 'fronttrack.base_advection' in f0.attrs else 'explicit'}` "
+          f"(of the coarsest run); grids Δ = {grids}.",
           "Order from the three finest grids only; error: "
           + ("difference of the two finest extrapolations." if len(tables) >= 4 else "GCI with Fs = 1.25."),
           "",
@@ -156,7 +157,23 @@ def main(rundir, outdir, *bem_files):
         o = "—" if r["order"] is None else f"{r['order']:.2f}"
         md.append(f"| {r['h']:.2f} | {r['quantity']} | " + " | ".join(f"{v:.5g}" for v in r["per_grid"].values())
                   + f" | {o} | {r['value']:.5g} | {r['error']:.2g} |")
-    h0 = float(q0["h"][0])
+    return rows, md, float(q0["h"][0])
+
+
+def main(rundir, outdir, *bem_files):
+    # RUNDIR/n<N> (one sequence) or RUNDIR/eps<E>/n<N> (one per ε; the kernels stay in RUNDIR).
+    sets = [rundir] if any(pathlib.Path(rundir).glob("n*")) else \
+        sorted(str(p) for p in pathlib.Path(rundir).glob("eps*") if p.is_dir())
+    rows, md, h0 = [], ["# Front-tracking grid sequences at held heights", "",
+                        "Regenerate: `validation/ft/grid_sequence.sh OUTDIR`."], None
+    for d in sets:
+        r, m, h = sequence(d)
+        rows += r
+        md += m
+        h0 = h if h0 is None else h0
+    out = pathlib.Path(outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "grid_sequence.json").write_text(json.dumps(rows, indent=1) + "\n")
     kernels, kmd = kernel_table(rundir, h0, bem_rows(bem_files, h0))
     if kernels:
         (out / "kernels.json").write_text(json.dumps(kernels, indent=1) + "\n")
