@@ -117,7 +117,7 @@ class Committed:
 # The paper-resolution front-tracking releases of Figs. 2-4 (96 × 96 × 48, 10242 nodes).
 COMMITTED = [
     Committed("results_fig03_ft_h1.2_paper", "fig03_04", "validation/results/fig02_04_ft_h1.2.h5",
-              360.0, "ftcapsule run validation/cases/fig02_04_nh_eps0.6_h1.2.toml (6.0 min, idle machine)"),
+              323.0, "ftcapsule run validation/cases/fig02_04_nh_eps0.6_h1.2.toml --threads 1 (5.4 min, implicit base-flow advection, shared machine)"),
     Committed("results_fig04_ft_h1.5_paper", "fig03_04", "validation/results/fig04_ft_h1.5.h5",
               138.0, "same with --set particle.h0=1.5 --set run.t_end=15 (2.3 min)"),
     Committed("results_fig04_ft_h2.0_paper", "fig03_04", "validation/results/fig04_ft_h2.0.h5",

@@ -21,7 +21,11 @@ TOL = 0.01
 def load(path):
     with h5py.File(path, "r") as f:
         d = f["diagnostics"]
-        return {k: d[k][:] for k in ("t", "yc", "D", "vy", "v_slip")}
+        run = {k: d[k][:] for k in ("t", "yc", "D", "vy", "v_slip", "dt")}
+    # Steps: each output interval is divided into equal steps (fronttrack landing_step), and dt
+    # holds the last step of each interval.
+    run["steps"] = int(np.round(np.diff(run["t"]) / run["dt"][1:]).sum())
+    return run
 
 
 def at(run, key, t):
@@ -83,6 +87,9 @@ def main():
         rows.append(row)
     last = rows[-1]
     speed = costs["explicit"]["cpu_s"] / costs["implicit"]["cpu_s"]
+    for m in runs:
+        costs[m].update(steps=runs[m]["steps"], mean_dt=float(runs[m]["t"][-1]) / runs[m]["steps"],
+                        ms_per_step=1e3 * costs[m]["cpu_s"] / runs[m]["steps"])
     verdict = {"h_50": abs(last["yc"]["rel"]) <= TOL, "D_50": abs(last["D"]["rel"]) <= TOL,
                "cpu_ratio_at_least_2": speed >= 2.0}
     json.dump({"rows": rows, "cost": costs, "cpu_speedup": speed, "tolerance": TOL,
@@ -97,10 +104,12 @@ def main():
         lines.append(f"| {r['t']:g} | {r['yc']['implicit']:.4f} | {r['yc']['explicit']:.4f} | "
                      f"{r['yc']['rel']:+.2%} | {r['D']['implicit']:.4f} | {r['D']['explicit']:.4f} | "
                      f"{r['D']['rel']:+.2%} | {r['vy']['rel']:+.1%} | {r['v_slip']['rel']:+.1%} |")
-    lines += ["", "| run | wall s | CPU s |", "|---|---|---|"]
+    lines += ["", "| run | steps | mean Δt | wall s | CPU s | CPU ms per step |", "|---|---|---|---|---|---|"]
     for m, c in costs.items():
-        lines.append(f"| {m} | {c['wall_s']:.0f} | {c['cpu_s']:.0f} |")
-    lines += ["", f"CPU speed-up: {speed:.2f} ×. Verdicts: " +
+        lines.append(f"| {m} | {c['steps']} | {c['mean_dt']:.5f} | {c['wall_s']:.0f} | {c['cpu_s']:.0f} | "
+                     f"{c['ms_per_step']:.1f} |")
+    lines += ["", f"Mean step {costs['implicit']['mean_dt'] / costs['explicit']['mean_dt']:.2f} × the explicit one; "
+              f"CPU speed-up: {speed:.2f} ×. Verdicts: " +
               ", ".join(f"{k} {'pass' if v else 'FAIL'}" for k, v in verdict.items()) + "."]
     held = held_table(out)
     if held:
