@@ -16,11 +16,14 @@ case=validation/cases/fig05_07_08_09_nh_capsule_eps_sweep.toml
 grids=(64 96 128)
 [[ "${FINEST:-}" == 160 ]] && grids+=(160)
 [[ "${PHASE:-all}" == kernels ]] && grids=()  # PHASE=kernels: only the kernel runs and the tables
+# The explicit Couette advection: its short step keeps the time error (V_lat +1.3 % at the
+# implicit automatic step, validation/results/base_advection/) far below the last grid change.
 for n in "${grids[@]}"; do
   dir="$out/n$n"
   [[ -f "$dir/diagnostics.h5" ]] && continue
   nice -n 10 "$bin" run $case --out "$dir" --set particle.capillary=0.1 \
     --set particle.mesh_level=4 --set "fronttrack.cells=[$n, $n, $((n / 2))]" \
+    --set fronttrack.base_advection=\"explicit\" \
     --set run.mode=quasi-steady --set "run.heights=[2.0]" --set run.tolerance=0.005 \
     --set run.t_end=40 --set run.output_interval=0.1 --set run.snapshot_interval=0 \
     --quiet --threads 1
