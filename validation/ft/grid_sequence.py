@@ -161,8 +161,9 @@ def sequence(rundir):
 
 
 def main(rundir, outdir, *bem_files):
-    # RUNDIR/n<N> (one sequence) or RUNDIR/eps<E>/n<N> (one per ε; the kernels stay in RUNDIR).
-    sets = [rundir] if any(pathlib.Path(rundir).glob("n*")) else \
+    # RUNDIR/n<N> (ε = 0.1, h = 2) and RUNDIR/eps<E>/n<N> (one more sequence per ε); the kernels
+    # stay in RUNDIR.
+    sets = ([rundir] if any(pathlib.Path(rundir).glob("n*")) else []) + \
         sorted(str(p) for p in pathlib.Path(rundir).glob("eps*") if p.is_dir())
     rows, md, h0 = [], ["# Front-tracking grid sequences at held heights", "",
                         "Regenerate: `validation/ft/grid_sequence.sh OUTDIR`."], None

@@ -6,6 +6,7 @@
 # validation/results/interface/grid_sequence.json, grid_sequence.md (and kernels.json). Runs already in OUTDIR are reused.
 # Usage: validation/ft/grid_sequence.sh OUTDIR
 #   env: FINEST=160, BIN=path/to/ftcapsule, CAL=calibration.txt, BEM="bem1.h5 bem2.h5",
+#        EPS, HEIGHTS, TOL (another sequence, below),
 #        PHASE=kernels (skip the grid runs), KERNELS="peskin4 roma3 bao6"
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -18,13 +19,17 @@ grids=(64 96 128)
 [[ "${PHASE:-all}" == kernels ]] && grids=()  # PHASE=kernels: only the kernel runs and the tables
 # The explicit Couette advection: its short step keeps the time error (V_lat +1.3 % at the
 # implicit automatic step, validation/results/base_advection/) far below the last grid change.
+# EPS=0.3 HEIGHTS="1.5, 2.0, 3.0" TOL=0.001: another sequence, in OUTDIR/eps$EPS/n<N> (the
+# acceptance runs' Δ = a/6.4 folder can serve as its n64); the default is ε = 0.1, h = 2 in OUTDIR.
+seq=$out
+[[ -n "${EPS:-}" ]] && seq=$out/eps$EPS
 for n in "${grids[@]}"; do
-  dir="$out/n$n"
+  dir="$seq/n$n"
   [[ -f "$dir/diagnostics.h5" ]] && continue
-  nice -n 10 "$bin" run $case --out "$dir" --set particle.capillary=0.1 \
+  nice -n 10 "$bin" run $case --out "$dir" --set particle.capillary=${EPS:-0.1} \
     --set particle.mesh_level=4 --set "fronttrack.cells=[$n, $n, $((n / 2))]" \
     --set fronttrack.base_advection=\"explicit\" \
-    --set run.mode=quasi-steady --set "run.heights=[2.0]" --set run.tolerance=0.005 \
+    --set run.mode=quasi-steady --set "run.heights=[${HEIGHTS:-2.0}]" --set run.tolerance=${TOL:-0.005} \
     --set run.t_end=40 --set run.output_interval=0.1 --set run.snapshot_interval=0 \
     --quiet --threads 1
 done
