@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace caps::ft {
 
@@ -124,28 +123,26 @@ void advection(const Velocity& q, Velocity& N, AdvectionWork& work) {
     for (int i = 0; i < nx; ++i) N.v(i, 0, k) = N.v(i, ny, k) = 0.0;
 }
 
-void add_base_advection(const Velocity& q, double U_top, double s, Velocity& N) {
-  const Grid& g = q.u.g;
+void add_shear_advection(const Field& q, bool yface, double U_top, double s, Field& out) {
+  const Grid& g = q.g;
   const double c = s * U_top / g.Ly / (2.0 * g.dx());
+  // Cell-centred fields at y = (j + ½)Δy; y-face fields at y = jΔy, interior faces only.
+  const int j0 = yface ? 1 : 0;
 #pragma omp parallel for schedule(static)
-  for (int j = 0; j <= g.ny; ++j)
+  for (int j = j0; j < g.ny; ++j) {
+    const double cu = c * (yface ? j : j + 0.5) * g.dy();
     for (int k = 0; k < g.nz; ++k) {
-      // u, w at y = (j + ½)Δy (j < ny), v at y = jΔy (interior faces only).
-      if (j < g.ny) {
-        const double cu = c * (j + 0.5) * g.dy();
-        for (auto [F, O] : {std::pair{&q.u, &N.u}, std::pair{&q.w, &N.w}}) {
-          const double* P = &F->data[g.at(0, j, k)];
-          double* R = &O->data[g.at(0, j, k)];
-          for_each_periodic(g.nx, [&](int i, int im, int ip) { R[i] += cu * (P[ip] - P[im]); });
-        }
-      }
-      if (j > 0 && j < g.ny) {
-        const double cv = c * j * g.dy();
-        const double* P = &q.v.data[g.at(0, j, k)];
-        double* R = &N.v.data[g.at(0, j, k)];
-        for_each_periodic(g.nx, [&](int i, int im, int ip) { R[i] += cv * (P[ip] - P[im]); });
-      }
+      const double* P = &q.data[g.at(0, j, k)];
+      double* R = &out.data[g.at(0, j, k)];
+      for_each_periodic(g.nx, [&](int i, int im, int ip) { R[i] += cu * (P[ip] - P[im]); });
     }
+  }
+}
+
+void add_base_advection(const Velocity& q, double U_top, double s, Velocity& N) {
+  add_shear_advection(q.u, false, U_top, s, N.u);
+  add_shear_advection(q.v, true, U_top, s, N.v);
+  add_shear_advection(q.w, false, U_top, s, N.w);
 }
 
 double max_disturbance_speed(const Velocity& u, double U_top) {

@@ -19,6 +19,8 @@ void advection(const Velocity& u, Velocity& N);  // allocates its own work space
 // N += s U(y) δ₂ₓ q for each component q at its own y, U(y) = U_top y/L_y: the part of the
 // discrete advection linear in the Couette profile (shear_helmholtz.hpp derives it).
 void add_base_advection(const Velocity& q, double U_top, double s, Velocity& N);
+// The same for one field, cell-centred in y or on the y-faces (interior faces only).
+void add_shear_advection(const Field& q, bool yface, double U_top, double s, Field& out);
 double max_abs_divergence(const Velocity& u);
 double max_speed(const Velocity& u);
 // max |u − U(y)|, |v|, |w|: the disturbance of the Couette flow U(y) = U_top y/L_y.

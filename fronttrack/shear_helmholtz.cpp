@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fft_solver.hpp"
+#include "operators.hpp"
 #include "walls.hpp"
 
 namespace caps::ft {
@@ -60,17 +61,7 @@ void apply_shear_operator(Loc loc, double a, double b, double c, double U_top, c
   if (loc != Loc::Centre && loc != Loc::YFace)
     throw std::invalid_argument("apply_shear_operator: loc must be Centre or YFace");
   apply_operator(loc, Bc::Dirichlet, a, b, phi, out, g_bottom, g_top);
-  const Grid& g = phi.g;
-  const int j0 = loc == Loc::YFace ? 1 : 0, j1 = g.ny;
-  const double s = c * U_top / g.Ly / (2.0 * g.dx());
-  for (int j = j0; j < j1; ++j) {
-    const double cu = s * plane_y(g, loc, j);
-    for (int k = 0; k < g.nz; ++k) {
-      const double* P = &phi.data[g.at(0, j, k)];
-      double* O = &out.data[g.at(0, j, k)];
-      for_each_periodic(g.nx, [&](int i, int im, int ip) { O[i] += cu * (P[ip] - P[im]); });
-    }
-  }
+  add_shear_advection(phi, loc == Loc::YFace, U_top, c, out);
 }
 
 struct ShearHelmholtz::Impl {
