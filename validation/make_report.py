@@ -21,8 +21,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from report_sections import (comparison, migration, quasi_steady, runs, shapes,  # noqa: E402
-                             verdict_table, viscosity_laws)
+from report_sections import (comparison, cross_check, migration, quasi_steady, runs,  # noqa: E402
+                             shapes, verdict_table, viscosity_laws)
 from report_sections.common import fmt, kind, point_status  # noqa: E402
 
 DPI = 130
@@ -151,6 +151,7 @@ class Report:
 # The report's sections in order (report_sections/): verdicts, figures, appendix.
 SECTIONS = [
     verdict_table.verdicts,          # the seed's claims, judged
+    cross_check.extrapolated,        # FT at Δ → 0 against the BEM (committed acceptance)
     shapes.fig02,                    # shapes at the seed's times
     runs.transient,                  # Figs. 3 and 4
     quasi_steady.fig05,              # D, φ, tank treading against ε

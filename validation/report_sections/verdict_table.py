@@ -29,7 +29,8 @@ def verdicts(rep):
                  "elements (Stokes flow, one wall, unbounded in x and z). FT: front tracking "
                  "(Re = 0.05, the paper's box), its held points with the box's share removed "
                  "(v_lat_isolated, v_slip_isolated of /quasi_steady) where the analysis has "
-                 "them; the FT values are at this suite's grid, not extrapolated. Only held points "
+                 "them; the FT values are at this suite's grid, not extrapolated (the extrapolated ones, "
+                 "at the points that have a grid sequence, are in the cross-check below). Only held points "
                  "that met the steadiness test enter ('used'); points that did not, and points of "
                  "failed runs, are counted ('left out') and shown open or × in the figures. "
                  "Tolerances: validation/verdicts.toml, fixed before the runs, each with its reason.")
