@@ -73,6 +73,8 @@ if(CAPS_PYTHON3)
            COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/verdicts_test.py)
   add_test(NAME Validation.cross_check
            COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/cross_check_test.py)
+  add_test(NAME Validation.acceptance
+           COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/acceptance_test.py)
   add_test(NAME Validation.cost_model
            COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_cost_model.py)
 endif()
