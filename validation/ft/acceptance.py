@@ -25,6 +25,8 @@ from pathlib import Path
 
 import h5py
 
+from held_value import held_value
+
 TOL = {"v_lat": 0.05, "v_slip": 0.10, "S22": 0.10, "D": 0.03}
 LABEL = {"v_lat": "V_lat", "v_slip": "V_slip", "S22": "S₂₂", "D": "D"}
 EPS, HEIGHTS = (0.1, 0.3, 0.6), (1.5, 2.0, 3.0)
@@ -41,7 +43,12 @@ def rows_of(path):
         if "v_lat_isolated" in q:
             r["v_lat_isolated"] = float(q["v_lat_isolated"][i])
             r["v_slip_isolated"] = float(q["v_slip_isolated"][i])
-        out[round(r["h"], 2)] = r
+        r["h"] = round(r["h"], 2)
+        # Unsteady rows: the mean of the series' second half, not the last sample (held_value.py).
+        raw = dict(r)
+        for k in [k for k in r if k not in ("h", "converged")]:
+            r[k], r[k + "_fluct"], r["how"] = held_value(path, raw, k)
+        out[r["h"]] = r
     return out, {k: f.attrs[k] for k in ("fronttrack.cells", "fronttrack.domain", "flow.reynolds")
                  if k in f.attrs}
 
@@ -121,12 +128,12 @@ def main():
                     val, err, how = bem_mesh_value({k: b[k][q] for k in b})
                     row.update(bem=val, bem_level=L, bem_levels=sorted(b), bem_mesh=how,
                                bem_converged=min(b[k]["converged"] for k in sorted(b)[-3:]),
-                               bem_error=err)
+                               bem_error=err, bem_fluct=b[L][q + "_fluct"], bem_value=b[L]["how"])
                 if f and any(h in rows for rows, _ in f.values()):
                     res = sorted(r for r in f if h in f[r][0])
                     lo, hi = f[res[0]][0][h], f[res[-1]][0][h]
                     row.update(ft_cells=f[res[0]][1]["fronttrack.cells"], ft_re=res[0], ft_raw=lo[q],
-                               ft_converged=lo["converged"])
+                               ft_converged=lo["converged"], ft_fluct=lo[q + "_fluct"], ft_value=lo["how"])
                     box = lo[q] - lo[q + "_isolated"] if q in ("v_lat", "v_slip") else 0.0
                     row["box"] = box if q in ("v_lat", "v_slip") else None  # S, D: not modelled
                     row["inertia"] = hi[q] - lo[q] if len(res) > 1 else None
@@ -169,18 +176,22 @@ def write(table, ft, bem, a):
           "BEM: mesh-extrapolated from three levels where they ran (observed order in [1, 3]; error column: "
           "the change the extrapolation makes), else the finest level (error: the change from the next coarser one). "
           "Tolerances: V_lat 5 %, V_slip 10 %, S₂₂ 10 %, D 3 %.", "",
-          "| ε | h/a | quantity | BEM | BEM err | FT compared | FT raw | box ΔV | inertia | FT grid | FT−BEM | tol | status |",
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+          "A held point that is not steady (\\*) enters with the mean over the second half of its series, "
+          "not its last sample (`validation/ft/held_value.py`); its rms about that mean is the fluct. column.", "",
+          "| ε | h/a | quantity | BEM | BEM err | BEM fluct. | FT compared | FT raw | FT fluct. | box ΔV | inertia | FT grid | FT−BEM | tol | status |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in table:
         p = 4 if r["quantity"] in ("S22", "D") else 5
         md.append(f"| {r['eps']} | {r['h']} | {LABEL[r['quantity']]} | {fmt(r.get('bem'), p)}"
-                  f"{'' if r.get('bem_converged', 1) else '*'} | {fmt(r.get('bem_error'), p)} | {fmt(r.get('ft'), p)} | "
-                  f"{fmt(r.get('ft_raw'), p)}{'' if r.get('ft_converged', 1) else '*'} | {fmt(r.get('box') if 'ft' in r else None, p)} | "
+                  f"{'' if r.get('bem_converged', 1) else '*'} | {fmt(r.get('bem_error'), p)} | {fmt(r.get('bem_fluct') or None, p)} | "
+                  f"{fmt(r.get('ft'), p)} | "
+                  f"{fmt(r.get('ft_raw'), p)}{'' if r.get('ft_converged', 1) else '*'} | {fmt(r.get('ft_fluct') or None, p)} | "
+                  f"{fmt(r.get('box') if 'ft' in r else None, p)} | "
                   f"{fmt(r.get('inertia'), p)} | {r.get('grid', '—')} | "
                   f"{rel(r)} | "
                   f"{100 * r['tolerance']:.0f} % | {r['status']} |")
     md += ["", "Summary (FT compared / BEM, FT − BEM relative, status):", ""] + summary(table)
-    md += ["", "\\* not steady to the tolerance within t_end. Box ΔV: the box correction at the smallest Re "
+    md += ["", "\\* not steady to the tolerance within t_end (the series mean is used). Box ΔV: the box correction at the smallest Re "
            "(predicts the change of V_slip between boxes up to 20 × 10 × 10 within 0.3–8 %, 23 % in the step to 20 × 20 × 20; for V_lat it leaves the box's "
            "effect on the capsule's own S, ≈ 0.001–0.0015 γ̇a at h/a = 2 in the paper's box, "
            "validation/results/ft_box). S₂₂, D: no box term is modelled.", ""]

@@ -18,10 +18,31 @@ import sys
 import h5py
 import numpy as np
 
+from held_value import held_value
+
 QUANTITIES = {"S22": lambda q, i: q["S_mem"][i][1][1] + q["S_vrat"][i][1][1],
               "v_lat": lambda q, i: q["v_lat"][i], "v_slip": lambda q, i: q["v_slip"][i],
               "D": lambda q, i: q["D"][i], "v_lat_isolated": lambda q, i: q["v_lat_isolated"][i],
               "v_slip_isolated": lambda q, i: q["v_slip_isolated"][i]}
+
+
+def has_rows(path):
+    try:
+        with h5py.File(path, "r") as f:
+            return "quasi_steady" in f and len(f["quasi_steady"]["h"]) > 0
+    except OSError:
+        return False
+
+
+def held_row(q, i, name):
+    """Row i of a /quasi_steady table as held_value wants it: h, converged, the quantity and,
+    for an isolated velocity, its raw value."""
+    r = {"h": round(float(q["h"][i]), 2), "converged": int(q["converged"][i]),
+         name: float(QUANTITIES[name](q, i))}
+    if name.endswith("_isolated"):
+        base = name.replace("_isolated", "")
+        r[base] = float(QUANTITIES[base](q, i))
+    return r
 
 
 def order(f, d):
@@ -106,10 +127,14 @@ def sequence(rundir):
     """Rows and the markdown table of one grid sequence (RUNDIR/n<N>, one ε, its held heights)."""
     runs = sorted((int(p.name[1:]), p) for p in pathlib.Path(rundir).glob("n*")
                   if (p / "diagnostics.h5").exists())
+    runs = [(n, p) for n, p in runs if has_rows(p / "diagnostics.h5")]  # finished runs only
     if len(runs) < 3:
-        sys.exit(f"grid_sequence.py: {len(runs)} grids in {rundir}, need 3")
+        print(f"grid_sequence.py: {len(runs)} finished grids in {rundir}, need 3: left out",
+              file=sys.stderr)
+        return [], [], None
     tables = [(n, h5py.File(p / "diagnostics.h5")["quasi_steady"], h5py.File(p / "diagnostics.h5"))
               for n, p in runs]
+    paths = [p for _, p in runs]
     n0, q0, f0 = tables[0]
     L = float(attr(f0, "fronttrack.domain")[0])
     eps = float(attr(f0, "particle.capillary"))
@@ -120,7 +145,9 @@ def sequence(rundir):
             # Held heights of every grid: the same list, so row i is the same h in each.
             if any(abs(float(q["h"][i]) - float(h)) > 1e-3 for _, q, _ in tables if len(q["h"]) > i):
                 sys.exit(f"grid_sequence.py: {rundir}: the grids hold different heights")
-            f = [float(get(q, i)) for _, q, _ in tables]
+            # A row that is not steady enters with its series mean (held_value.py).
+            f = [held_value(path, held_row(q, i, name), name)[0]
+                 for path, (_, q, _) in zip(paths, tables)]
             d = [L / n for n in cells]  # Δ/a (a = 1)
             conv = [bool(q["converged"][i]) for _, q, _ in tables]
             p = order(f[-3:], d[-3:])
@@ -172,6 +199,8 @@ def main(rundir, outdir, *bem_files):
         rows += r
         md += m
         h0 = h if h0 is None else h0
+    if not rows:
+        sys.exit(f"grid_sequence.py: no sequence with three finished grids in {rundir}")
     out = pathlib.Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
     (out / "grid_sequence.json").write_text(json.dumps(rows, indent=1) + "\n")
