@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The BEM mesh extrapolation of the acceptance table (validation/ft/acceptance.py,
-bem_mesh_value) on synthetic level sequences: an exact second-order sequence is extrapolated to
+"""The acceptance table's BEM mesh extrapolation (validation/ft/acceptance.py, bem_mesh_value)
+and held values (validation/ft/held_value.py) on synthetic input. Mesh sequences: an exact second-order sequence is extrapolated to
 its limit with order 2; a non-monotone one, or one whose observed order is outside [1, 3], is
 not extrapolated. Run by ctest (Validation.acceptance)."""
 import os
@@ -34,6 +34,35 @@ if val != 1.0 + 16 ** -5 or "not extrapolated" not in how:
 val, err, how = bem_mesh_value({3: 2.0, 4: 2.5})
 if val != 2.5 or err != 0.5 or how != "finest level":
     fail.append(f"two levels: {val}, {err}, {how}")
+
+# held_value: a steady row is used as it is; an unsteady one by the mean of its series' second
+# half (here a fluctuation of ±4 % about 0.02 after a transient), not by its last sample.
+import tempfile  # noqa: E402
+
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+
+from held_value import held_value  # noqa: E402
+
+with tempfile.TemporaryDirectory() as d:
+    t = np.arange(0, 30.0001, 0.05)
+    vy = 0.02 * (1 + 0.04 * np.sin(2.7 * t)) + 0.01 * np.exp(-t)
+    os.makedirs(os.path.join(d, "h_2"))
+    with h5py.File(os.path.join(d, "h_2", "diagnostics.h5"), "w") as f:
+        g = f.create_group("diagnostics")
+        g["t"], g["vy"] = t, vy
+    last = float(vy[-1])
+    v, fl, how = held_value(d, {"h": 2.0, "converged": 0, "v_lat": last}, "v_lat")
+    if abs(v - 0.02) > 2e-4 or not (0.0004 < fl < 0.0007) or "mean" not in how:
+        fail.append(f"unsteady row: {v}, {fl}, {how}")
+    v, fl, how = held_value(d, {"h": 2.0, "converged": 1, "v_lat": last}, "v_lat")
+    if v != last or fl != 0.0:
+        fail.append("a steady row must be used as it is")
+    # Isolated: shifted by the row's own box share (raw − isolated = 0.003).
+    v, _, _ = held_value(d, {"h": 2.0, "converged": 0, "v_lat": last, "v_lat_isolated": last - 0.003},
+                         "v_lat_isolated")
+    if abs(v - (0.02 - 0.003)) > 2e-4:
+        fail.append(f"isolated: {v}")
 
 for f in fail:
     print("FAIL", f)
