@@ -11,8 +11,14 @@
 namespace caps {
 
 // Tangential mesh relaxation rate of drops, in units of γ̇ (mesh/mesh_upkeep.hpp).
-// D of a Ca = 0.1 drop changed by < 1% between rates 0, 1, 2 and 5 (level 3, t = 6).
-inline constexpr double kDropMeshRelaxation = 2.0;
+// D of a Ca = 0.1 drop changed by < 1% between rates 0, 1, 2 and 5 (level 3, t = 6). The rate
+// must outpace the surface flow's straining of the mesh: in the held Ca = 0.2, λ = 0.5 drop
+// (642 nodes, h = 1.5) the shortest triangle altitude fell to 0.001–0.03 of its initial value
+// from t = 2 on at rate 2 (0 at rate 0), and the surface-tension stiffness, ∝ 1/altitude, rose
+// from ρ = 16 to 10³–10⁴ until the run went unstable at t = 5.1; at rate 5 it stays ≥ 0.17 (t ≤ 3,
+// ρ ≤ 44), at 10 ≥ 0.26 to steadiness (ρ ≤ 31). The relaxation's own stiffness, ≤ 2 × rate,
+// stays below the 0.02/γ̇ step cap's limit (Heun: 2/0.02 = 100).
+inline constexpr double kDropMeshRelaxation = 10.0;
 
 class ElasticMembrane;
 
