@@ -6,6 +6,9 @@
 // at rate k (units 1/time). The added part is tangential: it changes the parametrisation, not
 // the surface (to second order in the mesh size). Moving with the normal velocity alone
 // (w = (u·n) n + tangential relaxation) was tried and goes unstable within two shear times.
+// k must outpace the surface flow's straining of the mesh, or triangles flatten into slivers
+// whose surface-tension stiffness (∝ 1/altitude) makes the explicit step stiff
+// (kDropMeshRelaxation in membrane/particle.hpp).
 #include "mesh/surface_mesh.hpp"
 
 namespace caps {
