@@ -139,17 +139,26 @@ def sequence(rundir):
     L = float(attr(f0, "fronttrack.domain")[0])
     eps = float(attr(f0, "particle.capillary"))
     rows = []
-    for i, h in enumerate(q0["h"][()]):
+    # The heights held on every grid (a grid may hold fewer: the finest, where a point that is
+    # not steady would cost too much); row index of each height per grid.
+    def index(q, h):
+        hs = q["h"][()]
+        k = int(np.argmin(np.abs(hs - h)))
+        return k if abs(float(hs[k]) - h) <= 1e-2 else None
+    common = [float(h) for h in q0["h"][()] if all(index(q, float(h)) is not None for _, q, _ in tables)]
+    left = [float(h) for _, q, _ in tables for h in q["h"][()] if round(float(h), 2) not in
+            {round(x, 2) for x in common}]
+    if left:
+        print(f"grid_sequence.py: {rundir}: h = {sorted({round(x, 2) for x in left})} not held on "
+              "every grid: left out", file=sys.stderr)
+    for h in common:
         for name, get in QUANTITIES.items():
             cells = [n for n, _, _ in tables]
-            # Held heights of every grid: the same list, so row i is the same h in each.
-            if any(abs(float(q["h"][i]) - float(h)) > 1e-3 for _, q, _ in tables if len(q["h"]) > i):
-                sys.exit(f"grid_sequence.py: {rundir}: the grids hold different heights")
             # A row that is not steady enters with its series mean (held_value.py).
-            f = [held_value(path, held_row(q, i, name), name)[0]
+            f = [held_value(path, held_row(q, index(q, h), name), name)[0]
                  for path, (_, q, _) in zip(paths, tables)]
             d = [L / n for n in cells]  # Δ/a (a = 1)
-            conv = [bool(q["converged"][i]) for _, q, _ in tables]
+            conv = [bool(q["converged"][index(q, h)]) for _, q, _ in tables]
             p = order(f[-3:], d[-3:])
             row = {"h": round(float(h), 4), "eps": eps, "quantity": name,
                    "per_grid": {f"a/{1 / x:.3g}": v for x, v in zip(d, f)},
