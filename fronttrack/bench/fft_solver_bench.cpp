@@ -1,6 +1,8 @@
 // FFT direct solver at production size (96 × 96 × 48), against the floor it cannot beat: a bare
 // FFTW r2c + c2r of every y plane with the same plan type and the same OpenMP split over planes.
-// The argument is the OpenMP thread count.
+// The argument is the OpenMP thread count. BM_ShearHelmholtzSolve is the predictor's solve with the
+// Couette advection implicit (shear_helmholtz.hpp) on the paper's box, to be read against
+// BM_HelmholtzCellSolveEstimate: the same size and the Estimate plans both use in the flow solver.
 #include <benchmark/benchmark.h>
 #include <fftw3.h>
 #include <omp.h>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "fft_solver.hpp"
+#include "shear_helmholtz.hpp"
 
 using namespace caps::ft;
 
@@ -30,9 +33,10 @@ Field random_rhs(Loc loc, bool zero_mean) {
   return f;
 }
 
-void run_solver(benchmark::State& state, Loc loc, Bc bc, double a, double b) {
+void run_solver(benchmark::State& state, Loc loc, Bc bc, double a, double b,
+                Planning planning = Planning::Measure) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  FftSolver solver(kGrid, loc, bc, Planning::Measure);
+  FftSolver solver(kGrid, loc, bc, planning);
   const Field f = random_rhs(loc, bc == Bc::Neumann);
   Field phi(kGrid, solver.planes());
   solver.solve(a, b, f, phi);  // factorisation is cached from here on
@@ -52,6 +56,29 @@ void BM_HelmholtzCellSolve(benchmark::State& state) {
 void BM_HelmholtzFaceSolve(benchmark::State& state) {
   run_solver(state, Loc::YFace, Bc::Dirichlet, 1.0, 0.01);
 }
+void BM_HelmholtzCellSolveEstimate(benchmark::State& state) {
+  run_solver(state, Loc::Centre, Bc::Dirichlet, 1.0, 0.01, Planning::Estimate);
+}
+
+// The paper's box 10 × 10 × 5 with U_top = 10 (the cost does not depend on it); c = ρ/2.
+void run_shear(benchmark::State& state, Loc loc) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const Grid g{96, 96, 48, 10.0, 10.0, 5.0};
+  ShearHelmholtz solver(g, loc, 10.0);
+  Field f(g, planes_of(g, loc));
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& x : f.data) x = u(rng);
+  Field phi(g, planes_of(g, loc));
+  solver.solve(1.0, 0.01, 0.5, f, phi);  // factorisation is cached from here on
+  for (auto _ : state) {
+    solver.solve(1.0, 0.01, 0.5, f, phi, 0.0, loc == Loc::Centre ? 1.0 : 0.0);
+    benchmark::DoNotOptimize(phi.data.data());
+    benchmark::ClobberMemory();
+  }
+}
+void BM_ShearHelmholtzSolve_Centre(benchmark::State& state) { run_shear(state, Loc::Centre); }
+void BM_ShearHelmholtzSolve_YFace(benchmark::State& state) { run_shear(state, Loc::YFace); }
 
 void BM_BareFftwRoundTrip(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
@@ -96,5 +123,8 @@ BENCHMARK(BM_BareFftwRoundTrip)->Apply(setup);
 BENCHMARK(BM_PoissonSolve)->Apply(setup);
 BENCHMARK(BM_HelmholtzCellSolve)->Apply(setup);
 BENCHMARK(BM_HelmholtzFaceSolve)->Apply(setup);
+BENCHMARK(BM_HelmholtzCellSolveEstimate)->Apply(setup);
+BENCHMARK(BM_ShearHelmholtzSolve_Centre)->Apply(setup);
+BENCHMARK(BM_ShearHelmholtzSolve_YFace)->Apply(setup);
 
 BENCHMARK_MAIN();
