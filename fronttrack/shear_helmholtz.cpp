@@ -1,10 +1,14 @@
 #include "shear_helmholtz.hpp"
 
 #include <fftw3.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <list>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -29,14 +33,16 @@ double plane_y(const Grid& g, Loc loc, int j) {
   return (loc == Loc::YFace ? j : j + 0.5) * g.dy();
 }
 
-struct FftwBuffer {
-  fftw_complex* p = nullptr;
-  explicit FftwBuffer(std::size_t n) : p(fftw_alloc_complex(n)) {
+// fftw_malloc'd array, so the plans made on it use the SIMD codelets.
+template <class T>
+struct FftwArray {
+  T* p = nullptr;
+  explicit FftwArray(std::size_t n) : p(static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)))) {
     if (!p) throw std::bad_alloc();
   }
-  ~FftwBuffer() { fftw_free(p); }
-  FftwBuffer(const FftwBuffer&) = delete;
-  FftwBuffer& operator=(const FftwBuffer&) = delete;
+  ~FftwArray() { fftw_free(p); }
+  FftwArray(const FftwArray&) = delete;
+  FftwArray& operator=(const FftwArray&) = delete;
 };
 
 struct OwnedPlan {
@@ -52,7 +58,85 @@ struct OwnedPlan {
   }
 };
 
-constexpr std::size_t kBlock = 8;  // modes per sweep block: fixed, so any thread count agrees
+// c + a·b and c − a·b with a single rounding where the hardware has FMA, written out so that
+// every code path (vector body, scalar remainder, any thread split) rounds identically.
+inline double fma_(double a, double b, double c) {
+#ifdef __FMA__
+  return std::fma(a, b, c);
+#else
+  return c + a * b;
+#endif
+}
+inline double fnma(double a, double b, double c) {
+#ifdef __FMA__
+  return std::fma(-a, b, c);
+#else
+  return c - a * b;
+#endif
+}
+
+// The y-sweep kernels on modes [m0, m1) of planes stored as interleaved re/im; ip is one plane
+// of complex inverse pivots, l the real off-diagonal.
+// x ← x·ip
+void sweep_scale(double* __restrict x, const double* __restrict ip, std::size_t m0,
+                 std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    const double r = x[2 * m], i = x[2 * m + 1], pr = ip[2 * m], pi = ip[2 * m + 1];
+    x[2 * m] = fnma(i, pi, r * pr);
+    x[2 * m + 1] = fma_(r, pi, i * pr);
+  }
+}
+// x ← (x − l·xn)·ip: one elimination step against the already eliminated neighbour xn.
+void sweep_elim(double* __restrict x, const double* __restrict xn, const double* __restrict ip,
+                double l, std::size_t m0, std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    const double r = fnma(l, xn[2 * m], x[2 * m]), i = fnma(l, xn[2 * m + 1], x[2 * m + 1]);
+    const double pr = ip[2 * m], pi = ip[2 * m + 1];
+    x[2 * m] = fnma(i, pi, r * pr);
+    x[2 * m + 1] = fma_(r, pi, i * pr);
+  }
+}
+// out ← y − (l·ip)·xn: one back-substitution step (out may be y).
+void sweep_back(double* out, const double* y, const double* __restrict xn,
+                const double* __restrict ip, double l, std::size_t m0, std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    const double cr = l * ip[2 * m], ci = l * ip[2 * m + 1], vr = xn[2 * m], vi = xn[2 * m + 1];
+    out[2 * m] = y[2 * m] - fnma(ci, vi, cr * vr);
+    out[2 * m + 1] = y[2 * m + 1] - fma_(ci, vr, cr * vi);
+  }
+}
+// out ← (r − l·lo − l·hi)·w: the middle row, where the two eliminations meet; lo / hi are absent
+// when the middle row is an end row.
+template <bool Lo, bool Hi>
+void sweep_middle_t(double* __restrict out, const double* __restrict r,
+                    const double* __restrict lo, const double* __restrict hi,
+                    const double* __restrict w, double l, std::size_t m0, std::size_t m1) {
+  for (std::size_t m = m0; m < m1; ++m) {
+    double vr = r[2 * m], vi = r[2 * m + 1];
+    if constexpr (Lo) {
+      vr = fnma(l, lo[2 * m], vr);
+      vi = fnma(l, lo[2 * m + 1], vi);
+    }
+    if constexpr (Hi) {
+      vr = fnma(l, hi[2 * m], vr);
+      vi = fnma(l, hi[2 * m + 1], vi);
+    }
+    const double pr = w[2 * m], pi = w[2 * m + 1];
+    out[2 * m] = fnma(vi, pi, vr * pr);
+    out[2 * m + 1] = fma_(vr, pi, vi * pr);
+  }
+}
+void sweep_middle(double* out, const double* r, const double* lo, const double* hi,
+                  const double* w, double l, std::size_t m0, std::size_t m1) {
+  if (lo && hi)
+    sweep_middle_t<true, true>(out, r, lo, hi, w, l, m0, m1);
+  else if (lo)
+    sweep_middle_t<true, false>(out, r, lo, hi, w, l, m0, m1);
+  else if (hi)
+    sweep_middle_t<false, true>(out, r, lo, hi, w, l, m0, m1);
+  else
+    sweep_middle_t<false, false>(out, r, lo, hi, w, l, m0, m1);
+}
 
 }  // namespace
 
@@ -64,22 +148,35 @@ void apply_shear_operator(Loc loc, double a, double b, double c, double U_top, c
   add_shear_advection(phi, loc == Loc::YFace, U_top, c, out);
 }
 
+// Spectral layout as in fft_solver.cpp: n planes (the unknown y planes), each nz × nxh complex
+// modes (m = kz·nxh + kx, FFTW's r2c order) padded to a stride of ps modes, so every plane has the
+// same FFTW alignment. The y systems are solved by the same two-ended ("twisted") Thomas
+// factorisation, with complex pivots: elimination from the bottom wall up to the middle plane k
+// and from the top wall down to it, the middle row, then back substitution outwards. With one or
+// two threads each half of the planes is transformed, eliminated, back-substituted and
+// transformed back plane by plane while the plane is in that core's cache; with more threads the
+// FFTs are split by plane and the sweeps by blocks of modes. The per-mode arithmetic is the same
+// in every schedule, so the result does not depend on it.
 struct ShearHelmholtz::Impl {
   Grid g;
   Loc loc;
   double U_top;
-  int n, j0, nxh;
+  int n, j0, k, nxh;
   std::size_t nm, ps;
-  FftwBuffer spec;
-  std::vector<double> scratch;  // one real plane, for planning
-  OwnedPlan r2c, c2r;           // FFTW_UNALIGNED: the field planes are std::vector storage
+  FftwArray<fftw_complex> spec;  // n planes
+  // Per half (lower, upper): x_k, and x_{k∓1}, kept out of place so that neither half
+  // overwrites a plane the other half still reads.
+  FftwArray<fftw_complex> xmid[2], xnext[2];
+  FftwArray<double> scratch;    // one real plane, for planning
+  int real_align = 0;
+  OwnedPlan r2c, c2r, r2c_u, c2r_u;  // aligned plans; unaligned ones made when first needed
   std::vector<double> lam, sx;  // per mode: x–z eigenvalue of ∇²_h, sin(2π kx/nx)/Δx
   std::vector<double> U;        // per unknown plane: U(y)
 
   struct Factor {
     double a = 0.0, b = 0.0, c = 0.0;
-    double l = 0.0;              // off-diagonal −b/Δy², × N
-    std::vector<double> ip, cb;  // per plane and mode, re/im: 1/pivot, l/pivot
+    double l = 0.0;          // off-diagonal −b/Δy², × N
+    std::vector<double> ip;  // n planes × nm modes, re/im: inverse pivots (middle one at j = k)
   };
   std::list<Factor> cache;
 
@@ -89,13 +186,24 @@ struct ShearHelmholtz::Impl {
         U_top(Ut),
         n(l == Loc::YFace ? grid.ny - 1 : grid.ny),
         j0(l == Loc::YFace ? 1 : 0),
+        k(std::max(n - 1, 0) / 2),
         nxh(grid.nx / 2 + 1),
         nm(static_cast<std::size_t>(grid.nz) * nxh),
-        ps((nm + 3) / 4 * 4),
+        ps((nm + 3) / 4 * 4),  // 64-byte plane stride
         spec(ps * std::max(n, 1)),
+        xmid{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
+        xnext{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
         scratch(grid.plane()) {}
 
-  double* X(int j) const { return reinterpret_cast<double*>(spec.p + j * ps); }
+  void make_unaligned() {
+    std::lock_guard lock(planner_mutex());
+    // The aligned plans exist already; planning on the internal arrays is harmless.
+    const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
+    if (!r2c_u.p) r2c_u.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, scratch.p, spec.p, flags);
+    if (!c2r_u.p) c2r_u.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, spec.p, scratch.p, flags);
+    if (!r2c_u.p || !c2r_u.p) throw std::runtime_error("ShearHelmholtz: FFTW planning failed");
+  }
+
   const Factor& factor(double a, double b, double c);
 };
 
@@ -105,45 +213,58 @@ const ShearHelmholtz::Impl::Factor& ShearHelmholtz::Impl::factor(double a, doubl
       cache.splice(cache.begin(), cache, it);
       return cache.front();
     }
-  if (cache.size() >= 2) cache.pop_back();
-  Factor f;
+  // Reuse the least recently used entry's storage when full: fresh pages are not free.
+  if (cache.size() >= 2)
+    cache.splice(cache.begin(), cache, std::prev(cache.end()));
+  else
+    cache.emplace_front();
+  Factor& f = cache.front();
+  f.a = f.b = f.c = std::numeric_limits<double>::quiet_NaN();  // invalid until complete
   // Everything × N = nx nz, so that FFTW's unnormalised round trip needs no scaling pass.
   const double N = static_cast<double>(g.nx) * g.nz, cy = b / (g.dy() * g.dy());
   const double end_shift = -reflect(j0 - 1, g.ny, loc, Bc::Dirichlet).sign * cy;
   f.l = -cy * N;
   f.ip.resize(2 * static_cast<std::size_t>(n) * nm);
-  f.cb.resize(f.ip.size());
   const double l2 = f.l * f.l;
-  const std::size_t blocks = (nm + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static)
-  for (std::size_t bl = 0; bl < blocks; ++bl) {
-    const std::size_t m0 = bl * kBlock, m1 = std::min(nm, m0 + kBlock);
-    for (int j = 0; j < n; ++j) {
-      const double sh = 2.0 * cy + (j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0);
-      double* ip = f.ip.data() + 2 * static_cast<std::size_t>(j) * nm;
-      double* cb = f.cb.data() + 2 * static_cast<std::size_t>(j) * nm;
-      const double* prev = j == 0 ? nullptr : ip - 2 * nm;
-      for (std::size_t m = m0; m < m1; ++m) {
-        double dr = (a - b * lam[m] + sh) * N, di = c * U[j] * sx[m] * N;
-        if (prev) {  // p_j = D_j − l² / p_{j−1}
-          dr -= l2 * prev[2 * m];
-          di -= l2 * prev[2 * m + 1];
-        }
-        const double q = 1.0 / (dr * dr + di * di);
-        ip[2 * m] = dr * q;
-        ip[2 * m + 1] = -di * q;
-        cb[2 * m] = f.l * ip[2 * m];
-        cb[2 * m + 1] = f.l * ip[2 * m + 1];
-      }
+  auto IP = [&](int j) { return f.ip.data() + 2 * static_cast<std::size_t>(j) * nm; };
+  // 2b/Δy² plus, on the end rows, the ghost rule (both ends at once when n = 1).
+  auto shift = [&](int j) {
+    return 2.0 * cy + ((j == 0 ? end_shift : 0.0) + (j == n - 1 ? end_shift : 0.0));
+  };
+  // ip ← 1 / (D_j − l²·lo − l²·hi) for mode m, lo / hi the neighbours' inverse pivots or null.
+  auto pivot = [&](int j, std::size_t m, const double* lo, const double* hi) {
+    double dr = (a - b * lam[m] + shift(j)) * N, di = c * U[j] * sx[m] * N;
+    if (lo) {
+      dr = fnma(l2, lo[2 * m], dr);
+      di = fnma(l2, lo[2 * m + 1], di);
     }
+    if (hi) {
+      dr = fnma(l2, hi[2 * m], dr);
+      di = fnma(l2, hi[2 * m + 1], di);
+    }
+    const double q = 1.0 / fma_(dr, dr, di * di);
+    IP(j)[2 * m] = dr * q;
+    IP(j)[2 * m + 1] = -di * q;
+  };
+  // j outer, modes inner: the pivot recurrences are serial in j but independent across modes.
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const std::size_t chunk = (nm + nt - 1) / nt;
+    const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
+    for (int j = 0; j < k; ++j)  // from the bottom: p_j = D_j − l²/p_{j−1}
+      for (std::size_t m = m0; m < m1; ++m) pivot(j, m, j == 0 ? nullptr : IP(j - 1), nullptr);
+    for (int j = n - 1; j > k; --j)  // from the top: q_j = D_j − l²/q_{j+1}
+      for (std::size_t m = m0; m < m1; ++m) pivot(j, m, nullptr, j == n - 1 ? nullptr : IP(j + 1));
+    for (std::size_t m = m0; m < m1; ++m)  // the middle row: D_k − l²/p_{k−1} − l²/q_{k+1}
+      pivot(k, m, k > 0 ? IP(k - 1) : nullptr, k < n - 1 ? IP(k + 1) : nullptr);
   }
   if (!std::all_of(f.ip.begin(), f.ip.end(), [](double v) { return std::isfinite(v); }))
     throw std::runtime_error("shear_helmholtz: zero pivot in the y sweep");
   f.a = a;
   f.b = b;
   f.c = c;
-  cache.push_front(std::move(f));
-  return cache.front();
+  return f;
 }
 
 ShearHelmholtz::ShearHelmholtz(const Grid& g, Loc loc, double U_top) {
@@ -153,11 +274,11 @@ ShearHelmholtz::ShearHelmholtz(const Grid& g, Loc loc, double U_top) {
     throw std::invalid_argument("ShearHelmholtz: bad grid");
   impl_ = std::make_unique<Impl>(g, loc, U_top);
   Impl& s = *impl_;
+  s.real_align = fftw_alignment_of(s.scratch.p);
   {
     std::lock_guard lock(planner_mutex());
-    const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
-    s.r2c.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, s.scratch.data(), s.spec.p, flags);
-    s.c2r.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, s.spec.p, s.scratch.data(), flags);
+    s.r2c.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, s.scratch.p, s.spec.p, FFTW_ESTIMATE);
+    s.c2r.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, s.spec.p, s.scratch.p, FFTW_ESTIMATE);
   }
   if (!s.r2c.p || !s.c2r.p) throw std::runtime_error("ShearHelmholtz: FFTW planning failed");
   s.lam.resize(s.nm);
@@ -189,56 +310,125 @@ void ShearHelmholtz::solve(double a, double b, double c, const Field& f, Field& 
   if (!(a > 0.0) || b < 0.0) throw std::invalid_argument("ShearHelmholtz::solve: need a > 0, b ≥ 0");
   const Impl::Factor& fac = s.factor(a, b, c);
   const std::size_t pl = g.plane(), nm = s.nm;
-  const int n = s.n;
-  const double N = static_cast<double>(pl);
-  // Wall values through the ghost rule φ_ghost = 2g − φ (walls.hpp): 2b g/Δy² on the end rows.
-  const double w = reflect(s.j0 - 1, g.ny, s.loc, Bc::Dirichlet).weight * b / (g.dy() * g.dy()) * N;
-  const std::size_t blocks = (nm + kBlock - 1) / kBlock;
+  const int n = s.n, k = s.k;
+  const double l = fac.l;
+  // Wall values through the ghost rule φ_ghost = 2g − φ (walls.hpp): 2b g/Δy² on the end rows,
+  // in FFT units; uniform, so only the (0,0) mode sees them.
+  const double w = reflect(s.j0 - 1, g.ny, s.loc, Bc::Dirichlet).weight * b / (g.dy() * g.dy()) *
+                   static_cast<double>(pl);
+
+  // FFTW's new-array execute needs the arrays aligned like the planning arrays; a std::vector
+  // usually is, but fall back to FFTW_UNALIGNED plans rather than assume it.
   const double* F = f.data.data();
   double* P = phi.data.data();
+  bool in_ok = true, out_ok = true;
+  for (int p = 0; p < n; ++p) {
+    const std::size_t off = static_cast<std::size_t>(s.j0 + p) * pl;
+    in_ok = in_ok && fftw_alignment_of(const_cast<double*>(F + off)) == s.real_align;
+    out_ok = out_ok && fftw_alignment_of(P + off) == s.real_align;
+  }
+  if (!in_ok || !out_ok) s.make_unaligned();
+  const fftw_plan pr = in_ok ? s.r2c.p : s.r2c_u.p;
+  const fftw_plan pc = out_ok ? s.c2r.p : s.c2r_u.p;
+
+  auto X = [&](int j) { return reinterpret_cast<double*>(s.spec.p + j * s.ps); };
+  auto IP = [&](int j) { return fac.ip.data() + 2 * static_cast<std::size_t>(j) * nm; };
+  auto mid = [&](int h) { return reinterpret_cast<double*>(s.xmid[h].p); };
+  auto next = [&](int h) { return reinterpret_cast<double*>(s.xnext[h].p); };
+  auto forward = [&](int j) {
+    fftw_execute_dft_r2c(pr, const_cast<double*>(F + static_cast<std::size_t>(s.j0 + j) * pl),
+                         s.spec.p + j * s.ps);
+    if (j == 0) X(j)[0] += w * g_bottom;
+    if (j == n - 1) X(j)[0] += w * g_top;
+  };
+  auto inverse = [&](int j, double* src) {
+    fftw_execute_dft_c2r(pc, reinterpret_cast<fftw_complex*>(src),
+                         P + static_cast<std::size_t>(s.j0 + j) * pl);
+  };
+  auto eliminate_lower = [&](int j, std::size_t m0, std::size_t m1) {
+    if (j == 0)
+      sweep_scale(X(j), IP(j), m0, m1);
+    else
+      sweep_elim(X(j), X(j - 1), IP(j), l, m0, m1);
+  };
+  auto eliminate_upper = [&](int j, std::size_t m0, std::size_t m1) {
+    if (j == n - 1)
+      sweep_scale(X(j), IP(j), m0, m1);
+    else
+      sweep_elim(X(j), X(j + 1), IP(j), l, m0, m1);
+  };
+  auto middle = [&](double* out, std::size_t m0, std::size_t m1) {
+    sweep_middle(out, X(k), k > 0 ? X(k - 1) : nullptr, k < n - 1 ? X(k + 1) : nullptr, IP(k), l,
+                 m0, m1);
+  };
+  // Back substitution of one half from x_k (in xk); x_{k∓1} goes to xn. With `invert`, each
+  // plane is transformed back as soon as the plane after it no longer needs it (c2r overwrites
+  // its input).
+  auto back_lower = [&](const double* xk, double* xn, std::size_t m0, std::size_t m1, bool invert) {
+    if (k == 0) return;
+    sweep_back(xn, X(k - 1), xk, IP(k - 1), l, m0, m1);
+    double* prev = xn;
+    for (int j = k - 2; j >= 0; --j) {
+      sweep_back(X(j), X(j), prev, IP(j), l, m0, m1);
+      if (invert) inverse(j + 1, prev);
+      prev = X(j);
+    }
+    if (invert) inverse(0, prev);
+  };
+  auto back_upper = [&](const double* xk, double* xn, std::size_t m0, std::size_t m1, bool invert) {
+    if (k == n - 1) return;
+    sweep_back(xn, X(k + 1), xk, IP(k + 1), l, m0, m1);
+    double* prev = xn;
+    for (int j = k + 2; j < n; ++j) {
+      sweep_back(X(j), X(j), prev, IP(j), l, m0, m1);
+      if (invert) inverse(j - 1, prev);
+      prev = X(j);
+    }
+    if (invert) inverse(n - 1, prev);
+  };
+
 #pragma omp parallel
   {
-#pragma omp for schedule(static)
-    for (int j = 0; j < n; ++j)
-      fftw_execute_dft_r2c(s.r2c.p, const_cast<double*>(F + static_cast<std::size_t>(s.j0 + j) * pl),
-                           s.spec.p + j * s.ps);
-#pragma omp single
-    {
-      s.X(0)[0] += w * g_bottom;
-      s.X(n - 1)[0] += w * g_top;
-    }
-#pragma omp for schedule(static)
-    for (std::size_t bl = 0; bl < blocks; ++bl) {
-      const std::size_t m0 = bl * kBlock, m1 = std::min(nm, m0 + kBlock);
-      const double l = fac.l;
-      for (int j = 0; j < n; ++j) {  // y_j = (r_j − l y_{j−1}) / p_j
-        double* x = s.X(j);
-        const double* xm = j == 0 ? nullptr : s.X(j - 1);
-        const double* ip = fac.ip.data() + 2 * static_cast<std::size_t>(j) * nm;
-        for (std::size_t m = m0; m < m1; ++m) {
-          double rr = x[2 * m], ri = x[2 * m + 1];
-          if (xm) {
-            rr -= l * xm[2 * m];
-            ri -= l * xm[2 * m + 1];
-          }
-          x[2 * m] = rr * ip[2 * m] - ri * ip[2 * m + 1];
-          x[2 * m + 1] = rr * ip[2 * m + 1] + ri * ip[2 * m];
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    if (nt <= 2) {
+      // Halves: thread 0 the planes 0..k, thread 1 (or thread 0 again) the planes k+1..n−1.
+      if (t == 0)
+        for (int j = 0; j <= k; ++j) {
+          forward(j);
+          if (j < k) eliminate_lower(j, 0, nm);
         }
-      }
-      for (int j = n - 2; j >= 0; --j) {  // x_j = y_j − (l/p_j) x_{j+1}
-        double* x = s.X(j);
-        const double* xp = s.X(j + 1);
-        const double* cb = fac.cb.data() + 2 * static_cast<std::size_t>(j) * nm;
-        for (std::size_t m = m0; m < m1; ++m) {
-          const double vr = xp[2 * m], vi = xp[2 * m + 1];
-          x[2 * m] -= cb[2 * m] * vr - cb[2 * m + 1] * vi;
-          x[2 * m + 1] -= cb[2 * m] * vi + cb[2 * m + 1] * vr;
+      if (t == nt - 1)
+        for (int j = n - 1; j > k; --j) {
+          forward(j);
+          eliminate_upper(j, 0, nm);
         }
+#pragma omp barrier
+      // Each half solves the middle row itself, into its own buffer: the duplicated work is one
+      // plane, and no second barrier is needed.
+      middle(mid(t), 0, nm);
+      if (t == nt - 1) back_upper(mid(t), next(1), 0, nm, true);
+      if (t == 0) {
+        back_lower(mid(t), next(0), 0, nm, true);
+        inverse(k, mid(t));
       }
-    }
+    } else {
 #pragma omp for schedule(static)
-    for (int j = 0; j < n; ++j)
-      fftw_execute_dft_c2r(s.c2r.p, s.spec.p + j * s.ps, P + static_cast<std::size_t>(s.j0 + j) * pl);
+      for (int j = 0; j < n; ++j) forward(j);
+      // Contiguous block of modes per thread, a multiple of 8 so blocks do not share cache lines.
+      const std::size_t chunk = ((nm + nt - 1) / nt + 7) / 8 * 8;
+      const std::size_t m0 = std::min(nm, chunk * t), m1 = std::min(nm, m0 + chunk);
+      if (m0 < m1) {
+        for (int j = 0; j < k; ++j) eliminate_lower(j, m0, m1);
+        for (int j = n - 1; j > k; --j) eliminate_upper(j, m0, m1);
+        middle(mid(0), m0, m1);
+        back_lower(mid(0), next(0), m0, m1, false);
+        back_upper(mid(0), next(1), m0, m1, false);
+      }
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (int j = 0; j < n; ++j)
+        inverse(j, j == k ? mid(0) : j == k - 1 ? next(0) : j == k + 1 ? next(1) : X(j));
+    }
   }
   if (s.loc == Loc::YFace) {
     std::fill(P, P + pl, 0.0);

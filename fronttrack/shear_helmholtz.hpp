@@ -18,8 +18,13 @@
 // the Hermitian symmetry of a real field. Uniform wall values enter only the (0,0) mode; they are
 // added to the rhs of the end planes in physical space.
 //
-// Threads: the FFTs are split by plane, the sweeps by blocks of 8 modes (the same blocks for any
-// thread count), so the result is bitwise independent of the number of threads.
+// Threads and cache: as in fft_solver.hpp, a two-ended Thomas elimination (here with complex
+// pivots); with one or two threads each half of the planes goes through FFT, elimination, back
+// substitution and inverse FFT plane by plane while it is in cache, with more threads the FFTs are
+// split by plane and the sweeps by blocks of modes. Every schedule does the same arithmetic per
+// mode, so the result is bitwise independent of the number of threads. The FFTW plans use the
+// SIMD codelets (fftw_malloc'd planning arrays), with FFTW_UNALIGNED plans as the fallback for a
+// field whose planes are not aligned like them.
 #include <memory>
 
 #include "grid.hpp"
