@@ -67,17 +67,20 @@ Velocity couette_plus_vortex(const Grid& g, double U_top, double A) {
 
 TEST(ShearHelmholtz, SolveInvertsTheOperator) {
   // A strong shear term (c U/Δx ≈ 30 a) and wall values: a wrong sign or a wrong U(y) of the
-  // imaginary diagonal leaves a residual of the order of the shear term.
-  const Grid g{24, 16, 8, 10.0, 10.0, 5.0};
+  // imaginary diagonal leaves a residual of the order of the shear term. The odd grid has planes
+  // of 105 values, every second one off FFTW's SIMD alignment: the unaligned plans' path.
   const double a = 5.0, b = 0.5, c = 1.5, U_top = 10.0;
-  for (Loc loc : {Loc::Centre, Loc::YFace}) {
-    const double gb = loc == Loc::Centre ? 0.7 : 0.0, gt = loc == Loc::Centre ? -1.3 : 0.0;
-    const Field f = smooth_field(g, loc, 0.173);
-    Field x(g, planes_of(g, loc)), back(g, planes_of(g, loc));
-    ShearHelmholtz solver(g, loc, U_top);
-    solver.solve(a, b, c, f, x, gb, gt);
-    apply_shear_operator(loc, a, b, c, U_top, x, back, gb, gt);
-    EXPECT_LT(max_abs_diff(back, f), 1e-11 * max_abs(f)) << (loc == Loc::Centre ? "centre" : "y-face");
+  for (const Grid& g : {Grid{24, 16, 8, 10.0, 10.0, 5.0}, Grid{15, 9, 7, 10.0, 10.0, 5.0}}) {
+    for (Loc loc : {Loc::Centre, Loc::YFace}) {
+      const double gb = loc == Loc::Centre ? 0.7 : 0.0, gt = loc == Loc::Centre ? -1.3 : 0.0;
+      const Field f = smooth_field(g, loc, 0.173);
+      Field x(g, planes_of(g, loc)), back(g, planes_of(g, loc));
+      ShearHelmholtz solver(g, loc, U_top);
+      solver.solve(a, b, c, f, x, gb, gt);
+      apply_shear_operator(loc, a, b, c, U_top, x, back, gb, gt);
+      EXPECT_LT(max_abs_diff(back, f), 1e-11 * max_abs(f))
+          << (loc == Loc::Centre ? "centre " : "y-face ") << g.nx;
+    }
   }
 }
 
@@ -92,19 +95,22 @@ TEST(ShearHelmholtz, ReducesToTheFftSolverWithoutShear) {
   }
 }
 
-TEST(ShearHelmholtz, SameResultWithOneAndTwoThreads) {
-  const Grid g{30, 14, 10, 10.0, 10.0, 5.0};  // 160 modes: blocks split unevenly between threads
+TEST(ShearHelmholtz, SameResultWithOneTwoAndThreeThreads) {
+  // 160 modes: blocks split unevenly between three threads. One and two threads take the
+  // pipelined halves, three the split by planes and blocks of modes.
+  const Grid g{30, 14, 10, 10.0, 10.0, 5.0};
   const int saved = omp_get_max_threads();
   for (Loc loc : {Loc::Centre, Loc::YFace}) {
     const Field f = smooth_field(g, loc, 0.057);
-    std::vector<double> out[2];
-    for (int nt : {1, 2}) {
+    std::vector<double> out[3];
+    for (int nt : {1, 2, 3}) {
       omp_set_num_threads(nt);
       Field x(g, planes_of(g, loc));
       ShearHelmholtz(g, loc, 10.0).solve(4.0, 0.5, 0.7, f, x, 0.0, loc == Loc::Centre ? 2.0 : 0.0);
       out[nt - 1] = x.data;
     }
     EXPECT_EQ(out[0], out[1]);
+    EXPECT_EQ(out[0], out[2]);
   }
   omp_set_num_threads(saved);
 }
