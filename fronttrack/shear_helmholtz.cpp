@@ -233,7 +233,7 @@ const ShearHelmholtz::Impl::Factor& ShearHelmholtz::Impl::factor(double a, doubl
   };
   // ip ← 1 / (D_j − l²·lo − l²·hi) for mode m, lo / hi the neighbours' inverse pivots or null.
   auto pivot = [&](int j, std::size_t m, const double* lo, const double* hi) {
-    double dr = (a - b * lam[m] + shift(j)) * N, di = c * U[j] * sx[m] * N;
+    double dr = (fnma(b, lam[m], a) + shift(j)) * N, di = c * U[j] * sx[m] * N;
     if (lo) {
       dr = fnma(l2, lo[2 * m], dr);
       di = fnma(l2, lo[2 * m + 1], di);
