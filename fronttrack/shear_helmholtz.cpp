@@ -36,7 +36,7 @@ double plane_y(const Grid& g, Loc loc, int j) {
   return (loc == Loc::YFace ? j : j + 0.5) * g.dy();
 }
 
-// fftw_malloc'd array, so the plans made on it use the SIMD codelets.
+// fftw_malloc'd array (the spectral planes and their padding stay SIMD-aligned).
 template <class T>
 struct FftwArray {
   T* p = nullptr;
@@ -90,9 +90,11 @@ struct ShearHelmholtz::Impl {
   // Per half (lower, upper): x_k, and x_{k∓1}, kept out of place so that neither half
   // overwrites a plane the other half still reads.
   FftwArray<fftw_complex> xmid[2], xnext[2];
-  FftwArray<double> scratch;    // one real plane, for planning
-  int real_align = 0;
-  OwnedPlan r2c, c2r, r2c_u, c2r_u;  // aligned plans; unaligned ones made when first needed
+  FftwArray<double> scratch;  // one real plane, for planning
+  // FFTW_UNALIGNED plans: the field planes are std::vector storage. Aligned plans with an
+  // unaligned fallback (as in fft_solver.cpp) were timed against these and gave no measurable
+  // gain here (bench_fft_solver, BM_ShearHelmholtzSolve).
+  OwnedPlan r2c, c2r;
   std::vector<double> lam, sx;  // per mode: x–z eigenvalue of ∇²_h, sin(2π kx/nx)/Δx
   std::vector<double> U;        // per unknown plane: U(y)
 
@@ -117,15 +119,6 @@ struct ShearHelmholtz::Impl {
         xmid{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
         xnext{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
         scratch(grid.plane()) {}
-
-  void make_unaligned() {
-    std::lock_guard lock(planner_mutex());
-    // The aligned plans exist already; planning on the internal arrays is harmless.
-    const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
-    if (!r2c_u.p) r2c_u.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, scratch.p, spec.p, flags);
-    if (!c2r_u.p) c2r_u.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, spec.p, scratch.p, flags);
-    if (!r2c_u.p || !c2r_u.p) throw std::runtime_error("ShearHelmholtz: FFTW planning failed");
-  }
 
   const Factor& factor(double a, double b, double c);
 };
@@ -197,11 +190,11 @@ ShearHelmholtz::ShearHelmholtz(const Grid& g, Loc loc, double U_top) {
     throw std::invalid_argument("ShearHelmholtz: bad grid");
   impl_ = std::make_unique<Impl>(g, loc, U_top);
   Impl& s = *impl_;
-  s.real_align = fftw_alignment_of(s.scratch.p);
   {
     std::lock_guard lock(planner_mutex());
-    s.r2c.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, s.scratch.p, s.spec.p, FFTW_ESTIMATE);
-    s.c2r.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, s.spec.p, s.scratch.p, FFTW_ESTIMATE);
+    const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
+    s.r2c.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, s.scratch.p, s.spec.p, flags);
+    s.c2r.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, s.spec.p, s.scratch.p, flags);
   }
   if (!s.r2c.p || !s.c2r.p) throw std::runtime_error("ShearHelmholtz: FFTW planning failed");
   s.lam.resize(s.nm);
@@ -240,19 +233,9 @@ void ShearHelmholtz::solve(double a, double b, double c, const Field& f, Field& 
   const double w = reflect(s.j0 - 1, g.ny, s.loc, Bc::Dirichlet).weight * b / (g.dy() * g.dy()) *
                    static_cast<double>(pl);
 
-  // FFTW's new-array execute needs the arrays aligned like the planning arrays; a std::vector
-  // usually is, but fall back to FFTW_UNALIGNED plans rather than assume it.
   const double* F = f.data.data();
   double* P = phi.data.data();
-  bool in_ok = true, out_ok = true;
-  for (int p = 0; p < n; ++p) {
-    const std::size_t off = static_cast<std::size_t>(s.j0 + p) * pl;
-    in_ok = in_ok && fftw_alignment_of(const_cast<double*>(F + off)) == s.real_align;
-    out_ok = out_ok && fftw_alignment_of(P + off) == s.real_align;
-  }
-  if (!in_ok || !out_ok) s.make_unaligned();
-  const fftw_plan pr = in_ok ? s.r2c.p : s.r2c_u.p;
-  const fftw_plan pc = out_ok ? s.c2r.p : s.c2r_u.p;
+  const fftw_plan pr = s.r2c.p, pc = s.c2r.p;
 
   auto X = [&](int j) { return reinterpret_cast<double*>(s.spec.p + j * s.ps); };
   auto IP = [&](int j) { return fac.ip.data() + 2 * static_cast<std::size_t>(j) * nm; };

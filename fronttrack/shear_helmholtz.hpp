@@ -22,9 +22,7 @@
 // pivots); with one or two threads each half of the planes goes through FFT, elimination, back
 // substitution and inverse FFT plane by plane while it is in cache, with more threads the FFTs are
 // split by plane and the sweeps by blocks of modes. Every schedule does the same arithmetic per
-// mode, so the result is bitwise independent of the number of threads. The FFTW plans use the
-// SIMD codelets (fftw_malloc'd planning arrays), with FFTW_UNALIGNED plans as the fallback for a
-// field whose planes are not aligned like them.
+// mode, so the result is bitwise independent of the number of threads.
 #include <memory>
 
 #include "grid.hpp"

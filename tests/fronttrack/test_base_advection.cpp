@@ -68,7 +68,7 @@ Velocity couette_plus_vortex(const Grid& g, double U_top, double A) {
 TEST(ShearHelmholtz, SolveInvertsTheOperator) {
   // A strong shear term (c U/Δx ≈ 30 a) and wall values: a wrong sign or a wrong U(y) of the
   // imaginary diagonal leaves a residual of the order of the shear term. The odd grid has planes
-  // of 105 values, every second one off FFTW's SIMD alignment: the unaligned plans' path.
+  // of 105 values (every second one off a 16-byte boundary) and no Nyquist column.
   const double a = 5.0, b = 0.5, c = 1.5, U_top = 10.0;
   for (const Grid& g : {Grid{24, 16, 8, 10.0, 10.0, 5.0}, Grid{15, 9, 7, 10.0, 10.0, 5.0}}) {
     for (Loc loc : {Loc::Centre, Loc::YFace}) {
