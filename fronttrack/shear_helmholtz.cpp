@@ -40,7 +40,8 @@ double plane_y(const Grid& g, Loc loc, int j) {
 template <class T>
 struct FftwArray {
   T* p = nullptr;
-  explicit FftwArray(std::size_t n) : p(static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)))) {
+  explicit FftwArray(std::size_t n)
+      : p(static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)))) {
     if (!p) throw std::bad_alloc();
   }
   ~FftwArray() { fftw_free(p); }
