@@ -95,7 +95,8 @@ def bem_mesh_value(values):
             if ORDER_RANGE[0] <= p <= ORDER_RANGE[1]:
                 ext = v[-1] + d2 / (2.0 ** p - 1.0)
                 return ext, abs(ext - v[-1]), f"extrapolated, order {p:.2f}"
-        return v[-1], abs(v[-1] - v[-2]), "finest level, not extrapolated (order out of range)"
+            return v[-1], abs(v[-1] - v[-2]), f"finest level, not extrapolated (order {p:.2f} outside [1, 3])"
+        return v[-1], abs(v[-1] - v[-2]), "finest level, not extrapolated (not monotone)"
     if len(v) == 2:
         return v[-1], abs(v[-1] - v[-2]), "finest level"
     return v[-1], None, "finest level"
@@ -126,8 +127,9 @@ def main():
                 if b:
                     L = max(b)
                     val, err, how = bem_mesh_value({k: b[k][q] for k in b})
+                    used = sorted(b)[-3:] if how.startswith("extrapolated") else [L]
                     row.update(bem=val, bem_level=L, bem_levels=sorted(b), bem_mesh=how,
-                               bem_converged=min(b[k]["converged"] for k in sorted(b)[-3:]),
+                               bem_converged=min(b[k]["converged"] for k in used),
                                bem_error=err, bem_fluct=b[L][q + "_fluct"], bem_value=b[L]["how"])
                 if f and any(h in rows for rows, _ in f.values()):
                     res = sorted(r for r in f if h in f[r][0])
