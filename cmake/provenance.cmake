@@ -38,6 +38,21 @@ if(GIT_FOUND)
   endif()
 endif()
 
+# The stamp of build_info.hpp.in: "CAPS-PROVENANCE[<commit, 40 wide>|<dirty flag, 7 wide>]",
+# of fixed length whatever the commit, so that only its bytes differ between commits.
+function(caps_pad out value width)
+  string(LENGTH "${value}" _n)
+  if(_n GREATER ${width})
+    message(FATAL_ERROR "provenance: '${value}' is longer than ${width} characters")
+  endif()
+  math(EXPR _pad "${width} - ${_n}")
+  string(REPEAT " " ${_pad} _spaces)
+  set(${out} "${value}${_spaces}" PARENT_SCOPE)
+endfunction()
+caps_pad(_commit_field "${CAPS_GIT_COMMIT}" 40)
+caps_pad(_dirty_field "${CAPS_GIT_DIRTY}" 7)
+set(CAPS_PROVENANCE_STAMP "CAPS-PROVENANCE[${_commit_field}|${_dirty_field}]")
+
 set(CAPS_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type)
 get_directory_property(_options COMPILE_OPTIONS)

@@ -39,12 +39,24 @@ std::string host() {
 
 // Inside a parallel region (bemcapsule's held heights, one per thread) the team is the run's
 // parallelism; outside it, the threads a parallel region would get.
+// The fields of the fixed-length stamp (build_info.hpp): "CAPS-PROVENANCE[" (16 characters),
+// the commit (40), "|", the dirty flag (7), "]"; trailing blanks are padding.
+static_assert(sizeof(build::provenance_stamp) == 16 + 40 + 1 + 7 + 1 + 1,
+              "provenance stamp: fixed length (cmake/provenance.cmake)");
+std::string stamp_field(std::size_t begin, std::size_t width) {
+  std::string s(build::provenance_stamp + begin, width);
+  s.erase(s.find_last_not_of(' ') + 1);
+  return s;
+}
+std::string git_commit() { return stamp_field(16, 40); }
+std::string git_dirty() { return stamp_field(57, 7); }
+
 int threads() { return omp_in_parallel() ? omp_get_num_threads() : omp_get_max_threads(); }
 
 std::string short_build() {
-  std::string commit = build::kGitCommit;
+  std::string commit = git_commit();
   if (commit.size() > 12) commit.resize(12);
-  if (std::string(build::kGitDirty) == "true") commit += " dirty";
+  if (git_dirty() == "true") commit += " dirty";
   return "git " + commit + ", " + std::to_string(threads()) + " threads, " + host();
 }
 
@@ -57,8 +69,8 @@ std::string seconds_text(double s) {
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> build_provenance() {
-  return {{"version", kVersion},          {"git_commit", build::kGitCommit},
-          {"git_dirty", build::kGitDirty}, {"compiler", build::kCompiler},
+  return {{"version", kVersion},          {"git_commit", git_commit()},
+          {"git_dirty", git_dirty()}, {"compiler", build::kCompiler},
           {"cxx_flags", build::kCxxFlags}, {"build_type", build::kBuildType}};
 }
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The workflow reruns exactly the runs whose case file, overrides or solver binary changed, and
-# nothing for a touched file whose content is the same. Works on a copy of validation/ and of
+# nothing for a touched file whose content is the same or a binary of another commit whose
+# code is the same. Works on a copy of validation/ and of
 # the binaries, three runs of the smoke suite (two cases, both solvers), up to the analysis.
 # Usage: workflow_rerun.sh BUILD_DIR [SNAKEMAKE]
 set -euo pipefail
@@ -49,4 +50,24 @@ printf '\0' >>"$tmp/build/fronttrack/ftcapsule"  # another binary (trailing byte
 expect "ftcapsule binary changed" fig05_ft_eps0.1
 run_all fourth
 grep -q '"status": "ok"' "$out/smoke/runs/fig05_ft_eps0.1/run.json" || { echo "FAIL: rerun not ok"; fail=1; }
+# The same code built at another commit differs only inside the provenance stamp
+# (common/build_info.hpp.in), which the binary hash masks: nothing reruns, and the binary reports
+# the new commit, so it reads the commit from the stamp and nowhere else.
+bem=$tmp/build/bem/bemcapsule
+commit=$("$bem" --version | sed -n 's/^  git_commit: //p')
+n=$(grep -a -o "$commit" "$bem" | wc -l)
+[[ ! "$commit" =~ ^[0-9a-f]{40}$ ]] && n=1  # built outside git: "unknown", nothing to count
+[ "$n" = 1 ] && echo "ok: the commit $commit appears once in bemcapsule" ||
+  { echo "FAIL: the commit appears $n times in bemcapsule, want once (in the stamp)"; fail=1; }
+/usr/bin/python3 - "$bem" <<'EOF'
+import sys
+b = bytearray(open(sys.argv[1], "rb").read())
+i = b.find(b"CAPS-PROVENANCE[")
+assert i >= 0 and b[i + 56:i + 57] == b"|" and b[i + 64:i + 65] == b"]", "no provenance stamp"
+b[i + 16:i + 64] = b"0123456789abcdef0123456789abcdef01234567|true   "
+open(sys.argv[1], "wb").write(b)
+EOF
+"$bem" --version | grep -q "git_commit: 0123456789abcdef0123456789abcdef01234567" &&
+  echo "ok: the rewritten stamp is the reported commit" || { echo "FAIL: --version ignores the stamp"; fail=1; }
+expect "bemcapsule of another commit, same code (stamp only)"
 exit $fail

@@ -3,6 +3,7 @@
 (issue: cross-method agreement, item 6), regenerated from held-run outputs.
 
   acceptance.py RUNS [--grid validation/results/interface/grid_sequence.json] [--out validation/results]
+               [--previous validation/results/acceptance.json]
 
 RUNS holds the folders of validation/ft/acceptance_runs.sh: bem_eps<ε>_level<L>/ and
 ft_eps<ε>_Re<Re>_n<cells>/, each with a /quasi_steady table (diagnostics.h5).
@@ -113,12 +114,22 @@ def main():
     ap.add_argument("runs")
     ap.add_argument("--grid", default="validation/results/interface/grid_sequence.json")
     ap.add_argument("--out", default="validation/results")
+    ap.add_argument("--previous", help="an earlier acceptance.json: a point none of whose runs is in "
+                    "RUNS keeps its run values from it, and only its grid step is recomputed")
     a = ap.parse_args()
     bem, ft = load(a.runs)
     grid = grid_values(a.grid)
+    previous = {}
+    if a.previous:
+        previous = {(r["eps"], r["h"], r["quantity"]): r for r in json.loads(Path(a.previous).read_text())}
     table = []
     for eps in EPS:
         for h in HEIGHTS:
+            has_runs = any(h in lv for lv in bem.get(eps, {}).values()) or \
+                any(h in rows for res in ft.get(eps, {}).values() for rows, _ in res.values())
+            if previous and not has_runs:
+                table += [regrid(previous[(eps, h, q)], grid) for q in ("v_lat", "v_slip", "S22", "D")]
+                continue
             levels = bem.get(eps, {})
             b = {L: levels[L][h] for L in sorted(levels) if h in levels[L]}
             f = finest(ft.get(eps, {}))
@@ -160,6 +171,29 @@ def main():
                     row["status"] = "pass" if abs(row["rel"]) <= TOL[q] else "fail"
                 table.append(row)
     write(table, ft, bem, a)
+
+
+def regrid(r, grid):
+    """A committed row (its runs not at hand) with the FT grid step redone from the grid file, as
+    main() does it: raw_inf from the extrapolated value, FT compared = raw_inf − box − inertia."""
+    r = dict(r)
+    if "ft_raw" not in r:
+        return r
+    q, box, inertia = r["quantity"], r.get("box") or 0.0, r.get("inertia") or 0.0
+    g, iso = grid.get((r["eps"], r["h"], q + "_isolated")), True
+    if g is None:
+        g, iso = grid.get((r["eps"], r["h"], q)), False
+    at_hi = r["ft_raw"] + inertia
+    if g is not None:
+        raw_inf = g[0] + (box if iso else 0.0)
+        r.update(grid="extrapolated", ft_grid=raw_inf, ft_grid_error=g[1], grid_share=at_hi - raw_inf,
+                 ft=raw_inf - box - inertia)
+    else:
+        r.update(grid="finest grid, not extrapolated", grid_share=None, ft=r["ft_raw"] - box)
+    if "bem" in r:
+        r["rel"] = (r["ft"] - r["bem"]) / abs(r["bem"])
+        r["status"] = "pass" if abs(r["rel"]) <= r["tolerance"] else "fail"
+    return r
 
 
 def rel(r):

@@ -9,7 +9,8 @@ points given as BEM files (their /quasi_steady row at the same h). The order com
 reference value): (f1 - f2)/(f2 - f3) = (Δ1^p - Δ2^p)/(Δ2^p - Δ3^p), solved for p by bisection.
 The error estimate is the difference of the extrapolations from the two finest triples when four
 grids exist, else the grid convergence index 1.25 |f3 - f2|/((Δ2/Δ3)^p - 1).
-Usage: grid_sequence.py RUNDIR OUTDIR [BEM.h5 ...]
+Usage: grid_sequence.py [--merge] RUNDIR OUTDIR [BEM.h5 ...]
+  --merge: keep the committed rows and sections of OUTDIR that RUNDIR does not recompute.
 """
 import json
 import pathlib
@@ -178,7 +179,8 @@ def sequence(rundir):
                 row.update(value=v, error=err, order=p, error_estimate=how)
             rows.append(row)
     grids = ", ".join(f"a/{n / L:.3g}" for n in [n for n, _, _ in tables])
-    md = ["", f"## ε = {eps:g}", "",
+    held = ", ".join(f"{h:g}" for h in common)
+    md = ["", f"## ε = {eps:g}, h = {held}", "",
           f"NH capsule, λ = 1, ε = {eps}, 2562 nodes, Re = {attr(f0, 'flow.reynolds')}, box "
           f"{' × '.join(f'{x:g}' for x in attr(f0, 'fronttrack.domain'))} (a = 1), kernel "
           f"`{attr(f0, 'fronttrack.kernel')}`, base-flow advection "
@@ -196,9 +198,37 @@ def sequence(rundir):
     return rows, md, float(q0["h"][0])
 
 
+def merge(out, rows, md):
+    """--merge: the committed OUTDIR tables keep every (ε, h) this call did not recompute; a
+    recomputed sequence replaces its rows and its section (same heading), new ones go before the
+    kernel section. So one sequence can be added without the runs of the others at hand."""
+    key = lambda r: (round(float(r["eps"]), 3), round(float(r["h"]), 2))
+    new = {key(r) for r in rows}
+    old = json.loads((out / "grid_sequence.json").read_text())
+    merged = [r for r in old if key(r) not in new] + rows
+    text = (out / "grid_sequence.md").read_text().split("\n")
+    sections, cur = [], []
+    for line in text:
+        if line.startswith("## ") and cur:
+            sections.append(cur)
+            cur = []
+        cur.append(line)
+    sections.append(cur)
+    heads = [l for l in md if l.startswith("## ")]
+    body = "\n".join(md).split("\n## ")
+    added = [("## " + b).split("\n") for b in body[1:]]
+    sections = [s for s in sections if s[0] not in heads]
+    k = next((i for i, s in enumerate(sections) if s[0].startswith("## Kernels")), len(sections))
+    sections[k:k] = [a + [""] for a in added]
+    return merged, "\n".join(l for s in sections for l in s).rstrip("\n").split("\n")
+
+
 def main(rundir, outdir, *bem_files):
     # RUNDIR/n<N> (ε = 0.1, h = 2) and RUNDIR/eps<E>/n<N> (one more sequence per ε); the kernels
-    # stay in RUNDIR.
+    # stay in RUNDIR. --merge (first): add to the committed tables instead of replacing them.
+    do_merge = rundir == "--merge"
+    if do_merge:
+        rundir, outdir, *bem_files = outdir, *bem_files
     sets = ([rundir] if any(pathlib.Path(rundir).glob("n*")) else []) + \
         sorted(str(p) for p in pathlib.Path(rundir).glob("eps*") if p.is_dir())
     rows, md, h0 = [], ["# Front-tracking grid sequences at held heights", "",
@@ -212,6 +242,12 @@ def main(rundir, outdir, *bem_files):
         sys.exit(f"grid_sequence.py: no sequence with three finished grids in {rundir}")
     out = pathlib.Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
+    if do_merge:
+        rows, md = merge(out, rows, md)
+        (out / "grid_sequence.json").write_text(json.dumps(rows, indent=1) + "\n")
+        (out / "grid_sequence.md").write_text("\n".join(md) + "\n")
+        print("\n".join(md))
+        return
     (out / "grid_sequence.json").write_text(json.dumps(rows, indent=1) + "\n")
     kernels, kmd = kernel_table(rundir, h0, bem_rows(bem_files, h0))
     if kernels:

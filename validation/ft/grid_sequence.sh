@@ -7,7 +7,9 @@
 # Usage: validation/ft/grid_sequence.sh OUTDIR
 #   env: FINEST=160, BIN=path/to/ftcapsule, CAL=calibration.txt, BEM="bem1.h5 bem2.h5",
 #        EPS, HEIGHTS, TOL (another sequence, below),
-#        PHASE=kernels (skip the grid runs), KERNELS="peskin4 roma3 bao6"
+#        PHASE=kernels (skip the grid runs), KERNELS="peskin4 roma3 bao6",
+#        MERGE=1 (add the sequences of OUTDIR to the committed tables instead of replacing them:
+#        grid_sequence.py --merge)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-out/ft_grid_sequence}
@@ -62,4 +64,4 @@ if [[ -n "${CAL:-}" ]]; then
 fi
 # BEM: the boundary-element held point(s) at the same h, ε (diagnostics.h5 files, /quasi_steady).
 [[ -n "${CAL:-}" ]] && cp "$CAL" validation/results/interface/retraction_calibration.txt
-/usr/bin/python3 validation/ft/grid_sequence.py "$out" validation/results/interface ${BEM:-}
+/usr/bin/python3 validation/ft/grid_sequence.py ${MERGE:+--merge} "$out" validation/results/interface ${BEM:-}

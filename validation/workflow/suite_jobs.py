@@ -4,7 +4,10 @@ A run is current when its run.json is newer than its params file. The params fil
 decides a run's result: the SHA-256 of the case file and of the solver binary, the solver and
 the overrides, and their combined hash (the `hash` of run.json). It is rewritten only when
 that content changes, so a changed case, override or binary reruns exactly the runs it
-touches, and a rebuilt but identical binary reruns nothing.
+touches, and a rebuilt but identical binary reruns nothing. A solver binary is hashed with its
+provenance stamp masked (`binary_sha256`): the stamp holds the commit and the dirty flag
+(common/build_info.hpp.in), which change with every commit while the code may not, so a commit
+that changes no code leaves every run current; the run's own output still records its commit.
 """
 import hashlib
 import json
@@ -29,13 +32,38 @@ def sha256_file(path):
     return _sha[key]
 
 
+STAMP = b"CAPS-PROVENANCE["  # then the commit (40), "|", the dirty flag (7), "]"
+STAMP_LEN = len(STAMP) + 40 + 1 + 7 + 1
+
+
+def mask_stamp(data):
+    """The bytes with every provenance stamp's fields blanked (markers kept)."""
+    out, i = bytearray(data), 0
+    while (i := out.find(STAMP, i)) >= 0:
+        end = i + STAMP_LEN - 1
+        if end < len(out) and out[i + len(STAMP) + 40] == ord("|") and out[end] == ord("]"):
+            out[i + len(STAMP):end] = b"#" * (end - i - len(STAMP))
+        i += len(STAMP)
+    return bytes(out)
+
+
+def binary_sha256(path):
+    """SHA-256 of a solver binary with its provenance stamp masked, cached like sha256_file."""
+    st = os.stat(path)
+    key = ("binary", path, st.st_size, st.st_mtime_ns)
+    if key not in _sha:
+        with open(path, "rb") as f:
+            _sha[key] = hashlib.sha256(mask_stamp(f.read())).hexdigest()
+    return _sha[key]
+
+
 def run_hash(root, run, binary):
     """The run's hash: case file bytes, solver and overrides, and the binary's SHA-256."""
     h = hashlib.sha256()
     with open(os.path.join(root, run.case), "rb") as f:
         h.update(f.read())
     h.update("\0".join([run.solver] + run.overrides()).encode())
-    h.update(sha256_file(binary).encode())
+    h.update(binary_sha256(binary).encode())
     return h.hexdigest()
 
 
@@ -43,7 +71,7 @@ def params_content(root, run, binary):
     return json.dumps({
         "solver": run.solver,
         "case_sha256": sha256_file(os.path.join(root, run.case)),
-        "binary_sha256": sha256_file(binary),
+        "binary_sha256": binary_sha256(binary),
         "overrides": run.overrides(),
         "hash": run_hash(root, run, binary),
     }, indent=1) + "\n"
