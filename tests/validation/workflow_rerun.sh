@@ -51,7 +51,7 @@ expect "ftcapsule binary changed" fig05_ft_eps0.1
 run_all fourth
 grep -q '"status": "ok"' "$out/smoke/runs/fig05_ft_eps0.1/run.json" || { echo "FAIL: rerun not ok"; fail=1; }
 # The same code built at another commit differs only inside the provenance stamp
-# (common/build_info.hpp.in), which the binary hash masks: nothing reruns, and the binary reports
+# (common/build_info.hpp.in) and the linker's build id, which the binary hash masks: nothing reruns, and the binary reports
 # the new commit, so it reads the commit from the stamp and nowhere else.
 bem=$tmp/build/bem/bemcapsule
 commit=$("$bem" --version | sed -n 's/^  git_commit: //p')
@@ -65,6 +65,10 @@ b = bytearray(open(sys.argv[1], "rb").read())
 i = b.find(b"CAPS-PROVENANCE[")
 assert i >= 0 and b[i + 56:i + 57] == b"|" and b[i + 64:i + 65] == b"]", "no provenance stamp"
 b[i + 16:i + 64] = b"0123456789abcdef0123456789abcdef01234567|true   "
+# a real build at another commit also has another linker build id (the GNU note after "GNU\0")
+j = b.find((3).to_bytes(4, "little") + b"GNU\0")
+assert j >= 8, "no build id note"
+b[j + 8:j + 8 + 20] = bytes(20)
 open(sys.argv[1], "wb").write(b)
 EOF
 "$bem" --version | grep -q "git_commit: 0123456789abcdef0123456789abcdef01234567" &&

@@ -5,7 +5,7 @@ decides a run's result: the SHA-256 of the case file and of the solver binary, t
 the overrides, and their combined hash (the `hash` of run.json). It is rewritten only when
 that content changes, so a changed case, override or binary reruns exactly the runs it
 touches, and a rebuilt but identical binary reruns nothing. A solver binary is hashed with its
-provenance stamp masked (`binary_sha256`): the stamp holds the commit and the dirty flag
+provenance stamp (and the linker's build id, a hash of the file) masked (`binary_sha256`): the stamp holds the commit and the dirty flag
 (common/build_info.hpp.in), which change with every commit while the code may not, so a commit
 that changes no code leaves every run current; the run's own output still records its commit.
 """
@@ -34,21 +34,32 @@ def sha256_file(path):
 
 STAMP = b"CAPS-PROVENANCE["  # then the commit (40), "|", the dirty flag (7), "]"
 STAMP_LEN = len(STAMP) + 40 + 1 + 7 + 1
+# The linker's build id (an ELF note: name size 4, type 3 = NT_GNU_BUILD_ID, name "GNU"; little
+# endian) is a hash of the whole file, so it changes with the stamp: masked with it.
+BUILD_ID = (4).to_bytes(4, "little"), (3).to_bytes(4, "little") + b"GNU\0"
 
 
 def mask_stamp(data):
-    """The bytes with every provenance stamp's fields blanked (markers kept)."""
+    """The bytes with every provenance stamp's fields and the build id blanked (markers kept)."""
     out, i = bytearray(data), 0
     while (i := out.find(STAMP, i)) >= 0:
         end = i + STAMP_LEN - 1
         if end < len(out) and out[i + len(STAMP) + 40] == ord("|") and out[end] == ord("]"):
             out[i + len(STAMP):end] = b"#" * (end - i - len(STAMP))
         i += len(STAMP)
+    i = 0
+    while (i := out.find(BUILD_ID[1], i)) >= 0:
+        if i >= 8 and out[i - 8:i - 4] == BUILD_ID[0]:
+            n = int.from_bytes(out[i - 4:i], "little")
+            if 0 < n <= 64:
+                out[i + 8:i + 8 + n] = b"#" * n
+        i += len(BUILD_ID[1])
     return bytes(out)
 
 
 def binary_sha256(path):
-    """SHA-256 of a solver binary with its provenance stamp masked, cached like sha256_file."""
+    """SHA-256 of a solver binary with its provenance stamp and build id masked, cached like
+    sha256_file."""
     st = os.stat(path)
     key = ("binary", path, st.st_size, st.st_mtime_ns)
     if key not in _sha:
