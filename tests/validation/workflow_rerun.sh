@@ -37,6 +37,16 @@ run_all() {  # run_all NAME: run what is due, then nothing must be left
   expect "after the $1 invocation"
 }
 run_all first
+# Runs new to a params folder that already holds files, asked for by their run.json (the next
+# stage of a long suite): both planned, none "missing" (Snakemake's folder inventory).
+new_runs="fig05_bem_eps0.6 fig05_bem_free_eps0.6"
+"$snakemake" -s "$tmp/repo/validation/Snakefile" -d "$tmp/work" --cores 2 -n \
+  $(for i in $new_runs; do echo "$out/smoke/runs/$i/run.json"; done) \
+  --config results="$out" build="$tmp/build" >"$tmp/new_run.log" 2>&1 &&
+  [ "$(grep -c -E "id=fig05_bem_(free_)?eps0.6$" "$tmp/new_run.log")" = 2 ] &&
+  echo "ok: runs new to the params folder are planned" ||
+  { echo "FAIL: runs new to the params folder:"; grep -m3 -E "Missing|Error" "$tmp/new_run.log"; fail=1; }
+for i in $new_runs; do rm -f "$out/smoke/params/$i.json"; done
 touch "$tmp/repo/validation/cases/"*.toml "$tmp/build/bem/bemcapsule" "$tmp/build/fronttrack/ftcapsule"
 expect "case files and binaries touched, content unchanged"
 sed -i 's/"particle.law": "skalak", "particle.C": 1.0}/"particle.law": "skalak", "particle.C": 1.5}/' \
