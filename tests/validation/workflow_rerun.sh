@@ -11,7 +11,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$tmp/repo/validation/results" "$tmp/build/bem" "$tmp/build/fronttrack" "$tmp/build/validation/analysis"
-cp -r "$root/validation/Snakefile" "$root/validation/workflow" "$root/validation/suites.py" "$root/validation/cost_model.py" \
+cp -r "$root/validation/Snakefile" "$root/validation/run_stage.sh" "$root/validation/workflow" "$root/validation/suites.py" "$root/validation/cost_model.py" \
       "$root/validation/cases" "$root/validation/report_sections" "$root/validation/make_report.py" \
       "$tmp/repo/validation/"
 cp "$root"/validation/results/*.h5 "$tmp/repo/validation/results/"
@@ -47,6 +47,13 @@ new_runs="fig05_bem_eps0.6 fig05_bem_free_eps0.6"
   echo "ok: runs new to the params folder are planned" ||
   { echo "FAIL: runs new to the params folder:"; grep -m3 -E "Missing|Error" "$tmp/new_run.log"; fail=1; }
 for i in $new_runs; do rm -f "$out/smoke/params/$i.json"; done
+# validation/run_stage.sh plans exactly the runs of its prefixes, and no manifest or report.
+got=$(BUILD="$tmp/build" "$tmp/repo/validation/run_stage.sh" smoke "$out" fig12_bem fig03_bem -- --cores 2 -n \
+        -d "$tmp/work" 2>&1 | sed -n 's/^    wildcards: suite=smoke, id=//p' | sort | tr '\n' ' ')
+want="fig03_bem_free fig03_bem_wall fig12_bem_es_a3_eps0.3 fig12_bem_sk_c10_eps0.3 "
+[ "$got" = "$want" ] && echo "ok: run_stage.sh fig12_bem fig03_bem -> $got" ||
+  { echo "FAIL: run_stage.sh fig12_bem fig03_bem -> '$got', want '$want'"; fail=1; }
+rm -f "$out"/smoke/params/fig03_bem_*.json "$out"/smoke/params/fig12_bem_{es_a3,sk_c10}_eps0.3.json
 touch "$tmp/repo/validation/cases/"*.toml "$tmp/build/bem/bemcapsule" "$tmp/build/fronttrack/ftcapsule"
 expect "case files and binaries touched, content unchanged"
 sed -i 's/"particle.law": "skalak", "particle.C": 1.0}/"particle.law": "skalak", "particle.C": 1.5}/' \
