@@ -91,6 +91,29 @@ check("FT judged on v_lat_isolated", verdict(analysis([ft]), "stresslet_far", "f
 for p in ft["points"]:
     p["v_lat_isolated"] = float("nan")
 check("FT without isolated value judged on v_lat", verdict(analysis([ft]), "stresslet_far", "ft"), V.FAILS)
+# With the cross-check's Δ → 0 values (acceptance rows) the FT is judged on them, with (4.17)
+# from their own S₂₂: V_(4.17) = −(9/(64π)) S₂₂/h² (an exact ratio r is built in).
+
+
+def acceptance(ratio, h=3.0, grid="extrapolated"):
+    s22 = -4.0
+    v = ratio * 9 / (64 * 3.141592653589793) * -s22 / h ** 2
+    return [{"eps": 0.3, "h": h, "quantity": "v_lat", "ft": v, "grid": grid},
+            {"eps": 0.3, "h": h, "quantity": "S22", "ft": s22, "grid": grid}]
+
+
+a_ext = dict(analysis([ft]), acceptance=acceptance(1 + 0.9 * tol))
+check("FT at Δ → 0 inside tol holds (its grid points fail)", verdict(a_ext, "stresslet_far", "ft"), V.HOLDS)
+check("FT at Δ → 0: the points used", V.CLAIMS["stresslet_far"](a_ext, CLAIMS["stresslet_far"], "ft")["used"], 1)
+check("FT at Δ → 0 outside tol fails",
+      verdict(dict(analysis([ft]), acceptance=acceptance(1 - 1.1 * tol)), "stresslet_far", "ft"), V.FAILS)
+check("a single-grid acceptance row is not used",
+      verdict(dict(analysis([ft]), acceptance=acceptance(1.0, grid="finest grid, not extrapolated")),
+              "stresslet_far", "ft"), V.FAILS)
+check("an acceptance row below h_min is not used",
+      verdict(dict(analysis([ft]), acceptance=acceptance(1.0, h=2.0)), "stresslet_far", "ft"), V.FAILS)
+check("the BEM ignores the FT acceptance rows",
+      verdict(dict(analysis([bad]), acceptance=acceptance(1.0)), "stresslet_far", "bem"), V.FAILS)
 
 # Tank-treading period linear in ε: at least min_eps steady periods at a height.
 n = CLAIMS["ttp_linear"]["min_eps"]

@@ -3,6 +3,7 @@ the verdicts (report_sections/verdicts.py, tolerances from validation/verdicts.t
 import html
 import os
 
+from report_sections import cross_check
 from report_sections import verdicts as V
 from report_sections.common import fmt
 
@@ -17,7 +18,8 @@ def _value(r):
 
 def verdicts(rep):
     claims = V.load_claims(CLAIMS_FILE)
-    judged = V.judge(rep.a, claims)
+    # The cross-check's FT values at Δ → 0 (results/acceptance.json), for the claims that can use them.
+    judged = V.judge(dict(rep.a, acceptance=cross_check.load()), claims)
     rep.section("Verdicts: the seed's claims, tested one by one", "verdicts")
     tally = {s: {} for s in V.SOLVERS}
     for _, _, res in judged:
@@ -30,7 +32,8 @@ def verdicts(rep):
                  "(Re = 0.05, the paper's box), its held points with the box's share removed "
                  "(v_lat_isolated, v_slip_isolated of /quasi_steady) where the analysis has "
                  "them; the FT values are at this suite's grid, not extrapolated (the extrapolated ones, "
-                 "at the points that have a grid sequence, are in the cross-check below). Only held points "
+                 "at the points that have a grid sequence, are in the cross-check below), except for (4.17), "
+                 "which is judged on the cross-check's Δ → 0 values where they exist. Only held points "
                  "that met the steadiness test enter ('used'); points that did not, and points of "
                  "failed runs, are counted ('left out') and shown open or × in the figures. "
                  "Tolerances: validation/verdicts.toml, fixed before the runs, each with its reason.")

@@ -5,7 +5,7 @@ points it used and left out, and a verdict: "holds", "does not hold" or "not tes
 (too few steady points, a missing fit or run). Only steady held points (converged = 1, run ok)
 enter, except where a claim is about a release (Figs. 3-4). Front-tracking velocities are the
 box-corrected `v_lat_isolated` / `v_slip_isolated` of the held rows where the analysis has
-them. Nothing here is typed in: the tolerances come from verdicts.toml, the values from
+them; for (4.17) the cross-check's values at Δ → 0 (`a["acceptance"]`) where they exist. Nothing here is typed in: the tolerances come from verdicts.toml, the values from
 caps_analyze's JSON.
 """
 import math
@@ -181,13 +181,36 @@ def _exponent_claim(quantity, pred_key):
     return claim
 
 
+STRESSLET_DRIFT = 9.0 / (64.0 * math.pi)  # (4.17): V_lat = −(9/(64π)) S₂₂ (a/h)² (seed's 0.4476: misprint)
+
+
+def extrapolated_ft(a, h_min):
+    """[(ε, h, V_lat, S₂₂)] of the cross-check (a["acceptance"]: results/acceptance.json) where
+    the front tracking is grid-extrapolated in both (Δ → 0, box-corrected, inertia-free), h ≥ h_min."""
+    pts = {}
+    for r in a.get("acceptance") or []:
+        if r.get("grid") == "extrapolated" and finite(r.get("ft")) and r["h"] >= h_min - 1e-6:
+            pts.setdefault((r["eps"], r["h"]), {})[r["quantity"]] = r["ft"]
+    return [(e, h, q["v_lat"], q["S22"]) for (e, h), q in sorted(pts.items()) if "v_lat" in q and "S22" in q]
+
+
 def stresslet_far(a, c, solver):
     used, out = held(a, solver, nh1)
     pts = [(r, p) for r, p in used if p["h"] >= c["h_min"] - 1e-6 and finite(p.get("v_stresslet"))]
     n_out = sum(1 for _, p in out if p["h"] >= c["h_min"] - 1e-6)
+    ratios = [v_lat(r, p) / p["v_stresslet"] for r, p in pts]
+    ext = extrapolated_ft(a, c["h_min"]) if solver == "ft" else []
+    if ext:
+        # The suite's grid inflates S₂₂ and V_lat by different factors (issue #11): the FT value is
+        # the cross-check's Δ → 0 one where it exists; the suite's grid value is only noted.
+        r0 = [v / (-STRESSLET_DRIFT * s / (h * h)) for _, h, v, s in ext]
+        grid = f"; at this suite's grid {rng(ratios)} ({len(pts)} points)" if ratios else ""
+        return result(rng(r0), all_within(r0, c["claimed"], c["tol"]), len(ext), n_out,
+                      "V_lat / V_(4.17) with its own S₂₂, both at Δ → 0 (the cross-check's grid-extrapolated, "
+                      "box-corrected, inertia-free values at " + ", ".join(f"ε = {e:g}, h/a = {h:g}" for e, h, _, _ in ext)
+                      + ")" + grid)
     if not pts:
         return untestable(f"no steady point at h/a ≥ {c['h_min']:g}", 0, n_out)
-    ratios = [v_lat(r, p) / p["v_stresslet"] for r, p in pts]
     return result(rng(ratios), all_within(ratios, c["claimed"], c["tol"]), len(pts), n_out,
                   "V_lat / V_(4.17) with the point's own S₂₂")
 
