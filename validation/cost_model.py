@@ -10,8 +10,12 @@ steady). Measurements come from finished runs (run.json: wall time and threads; 
 diagnostics: the simulated time), or from short runs that `calibrate --measure SUITE` starts
 for the classes a suite uses but no finished run covers.
 
-    python3 validation/cost_model.py calibrate RUN_DIR_OR_SUITE_DIR... [--measure SUITE]
+    python3 validation/cost_model.py calibrate RUN_DIR_OR_SUITE_DIR... [--measure SUITE] [--keep]
     python3 validation/cost_model.py show
+
+--keep: the classes of the committed calibration that no given run covers stay as they are
+(marked `kept` with the date they were calibrated), so finished runs of a few classes refine
+those without dropping the others' measurements.
 
 writes / prints validation/cost_model.json. A class with no measurement falls back to the
 guessed model in suites.py, and `suites.py SUITE` says which runs are estimated that way.
@@ -216,12 +220,15 @@ def main(argv):
     if argv[:1] == ["show"]:
         for key, m in sorted(load().items()):
             print(f"{key:<40} {m['c']:10.3g} s/t′ · ε^(−p), p = {m['p']:5.2f}  ({m['runs']} runs, "
-                  f"ε {m['eps'][0]}–{m['eps'][1]}, steady fraction {m['steady_fraction']:.2f})")
+                  f"ε {m['eps'][0]}–{m['eps'][1]}, steady fraction {m['steady_fraction']:.2f})"
+                  + (f", kept from {m['kept']}" if "kept" in m else ""))
         return 0
     if argv[:1] != ["calibrate"] or len(argv) < 2:
         print(__doc__.strip().split("\n\n")[2], file=sys.stderr)
         return 2
     args, measure = argv[1:], None
+    keep = "--keep" in args
+    args = [a for a in args if a != "--keep"]
     if "--measure" in args:
         i = args.index("--measure")
         measure, args = args[i + 1], args[:i] + args[i + 2:]
@@ -238,12 +245,21 @@ def main(argv):
         print("cost_model: no finished run found", file=sys.stderr)
         return 1
     host = os.uname().nodename
+    classes = fit(samples)
+    kept = 0
+    if keep and os.path.exists(CALIBRATION):
+        with open(CALIBRATION) as f:
+            old = json.load(f)
+        for key, m in old.get("classes", {}).items():
+            if key not in classes:
+                classes[key] = dict(m, kept=m.get("kept", old.get("calibrated", "?")))
+                kept += 1
     with open(CALIBRATION, "w") as f:
         json.dump({"host": host, "cores": os.cpu_count(),
                    "calibrated": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
-                   "classes": fit(samples)}, f, indent=1)
+                   "classes": dict(sorted(classes.items()))}, f, indent=1)
         f.write("\n")
-    print(f"cost_model: {len(samples)} runs, {len(fit(samples))} classes -> {CALIBRATION}")
+    print(f"cost_model: {len(samples)} runs, {len(classes) - kept} classes fitted, {kept} kept -> {CALIBRATION}")
     return 0
 
 

@@ -58,4 +58,22 @@ with tempfile.TemporaryDirectory() as tmp:
     check(abs(cost_model.estimate("bemcapsule", {**v, "run.mode": "transient"}) - 20 * 2.0 * 0.1 ** -0.5) < 1e-9,
           "transient: the whole t_end")
 
+# calibrate --keep: a class no given run covers keeps its committed entry, marked; a class a
+# run covers is refitted from that run; without --keep only the fitted classes remain.
+other = cost_model.run_class("ftcapsule", {"fronttrack.cells": "[96, 96, 48]"})
+with tempfile.TemporaryDirectory() as tmp:
+    cost_model.CALIBRATION = os.path.join(tmp, "cost_model.json")
+    os.makedirs(os.path.join(tmp, "runs", "r1"))
+    open(os.path.join(tmp, "runs", "r1", "run.json"), "w").write("{}")
+    cost_model.sample = lambda d: dict(samples[0])  # one synthetic run of `key`
+    for keep, want_other in ((True, True), (False, False)):
+        with open(cost_model.CALIBRATION, "w") as f:
+            json.dump({"calibrated": "2026-01-01", "classes": {key: dict(m, c=99.0), other: dict(m, c=7.0)}}, f)
+        cost_model.main(["calibrate", os.path.join(tmp, "runs")] + (["--keep"] if keep else []))
+        got = json.load(open(cost_model.CALIBRATION))["classes"]
+        check(abs(got[key]["c"] - 2.0 * 0.05 ** -0.5) < 1e-9 and "kept" not in got[key],
+              f"--keep={keep}: the covered class is refitted")
+        check((other in got) == want_other and (not want_other or (got[other]["c"] == 7.0
+              and got[other]["kept"] == "2026-01-01")), f"--keep={keep}: the uncovered class kept: {want_other}")
+
 sys.exit(1 if fails else 0)
