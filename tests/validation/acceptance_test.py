@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The acceptance table's BEM mesh extrapolation (validation/ft/acceptance.py, bem_mesh_value)
-and held values (validation/ft/held_value.py) on synthetic input. Mesh sequences: an exact second-order sequence is extrapolated to
+held values (validation/ft/held_value.py) and the grid step redone for committed rows
+(regrid) on synthetic input. Mesh sequences: an exact second-order sequence is extrapolated to
 its limit with order 2; a non-monotone one, or one whose observed order is outside [1, 3], is
 not extrapolated. Run by ctest (Validation.acceptance)."""
 import os
@@ -63,6 +64,27 @@ with tempfile.TemporaryDirectory() as d:
                          "v_lat_isolated")
     if abs(v - (0.02 - 0.003)) > 2e-4:
         fail.append(f"isolated: {v}")
+
+# regrid (acceptance.py --previous): a committed row whose runs are not at hand gets its FT value
+# from the grid file as main() computes it: raw_inf = extrapolated isolated + box, FT compared =
+# raw_inf − box − inertia; without a grid entry the finest grid's box-corrected value; the status
+# from the row's own tolerance.
+from acceptance import regrid  # noqa: E402
+
+row = {"eps": 0.6, "h": 1.5, "quantity": "v_lat", "tolerance": 0.05, "bem": 0.050,
+       "ft_raw": 0.061, "box": -0.002, "inertia": 0.0014}
+r = regrid(row, {(0.6, 1.5, "v_lat_isolated"): (0.0515, 0.001)})
+want = 0.0515 - 0.0014
+if abs(r["ft"] - want) > 1e-15 or r["grid"] != "extrapolated" or r["status"] != "pass":
+    fail.append(f"regrid isolated: {r['ft']} vs {want}, {r['grid']}, {r['status']}")
+if abs(r["grid_share"] - (0.061 + 0.0014 - (0.0515 - 0.002))) > 1e-15:
+    fail.append(f"regrid grid share: {r['grid_share']}")
+r = regrid(row, {(0.6, 1.5, "v_lat"): (0.0600, 0.001)})  # raw extrapolated: no box added back
+if abs(r["ft"] - (0.0600 + 0.002 - 0.0014)) > 1e-15 or r["status"] != "fail":
+    fail.append(f"regrid raw: {r['ft']}, {r['status']}")
+r = regrid(row, {})
+if abs(r["ft"] - (0.061 + 0.002)) > 1e-15 or r["grid"] != "finest grid, not extrapolated" or r["status"] != "fail":
+    fail.append(f"regrid without grid entry: {r['ft']}, {r['grid']}, {r['status']}")
 
 for f in fail:
     print("FAIL", f)

@@ -121,13 +121,20 @@ def main():
     grid = grid_values(a.grid)
     previous = {}
     if a.previous:
-        previous = {(r["eps"], r["h"], r["quantity"]): r for r in json.loads(Path(a.previous).read_text())}
+        try:
+            previous = {(r["eps"], r["h"], r["quantity"]): r for r in json.loads(Path(a.previous).read_text())}
+        except (OSError, ValueError, KeyError, TypeError) as e:
+            raise SystemExit(f"acceptance.py: --previous {a.previous}: not an acceptance table ({e})")
     table = []
     for eps in EPS:
         for h in HEIGHTS:
             has_runs = any(h in lv for lv in bem.get(eps, {}).values()) or \
                 any(h in rows for res in ft.get(eps, {}).values() for rows, _ in res.values())
             if previous and not has_runs:
+                missing = [q for q in ("v_lat", "v_slip", "S22", "D") if (eps, h, q) not in previous]
+                if missing:
+                    raise SystemExit(f"acceptance.py: ε = {eps}, h/a = {h}: no runs in {a.runs} and no "
+                                     f"{', '.join(missing)} row in {a.previous}")
                 table += [regrid(previous[(eps, h, q)], grid) for q in ("v_lat", "v_slip", "S22", "D")]
                 continue
             levels = bem.get(eps, {})

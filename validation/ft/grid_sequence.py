@@ -204,9 +204,12 @@ def merge(out, rows, md):
     kernel section. So one sequence can be added without the runs of the others at hand."""
     key = lambda r: (round(float(r["eps"]), 3), round(float(r["h"]), 2))
     new = {key(r) for r in rows}
-    old = json.loads((out / "grid_sequence.json").read_text())
+    try:
+        old = json.loads((out / "grid_sequence.json").read_text())
+        text = (out / "grid_sequence.md").read_text().split("\n")
+    except (OSError, ValueError) as e:
+        sys.exit(f"grid_sequence.py --merge: no committed tables to merge into in {out} ({e})")
     merged = [r for r in old if key(r) not in new] + rows
-    text = (out / "grid_sequence.md").read_text().split("\n")
     sections, cur = [], []
     for line in text:
         if line.startswith("## ") and cur:
