@@ -65,6 +65,42 @@ def extrapolate(f, d, p):
     return f[2] + (f[2] - f[1]) / ((d[1] / d[2]) ** p - 1.0)
 
 
+# Observed orders accepted for an extrapolation, as for the BEM's meshes (acceptance.py): the
+# method is first to second order; outside [1, 3] the grids are not in the asymptotic range (an
+# order of 0.2 from noisy means extrapolated V_slip at ε = 0.6, h/a = 1.5 to a negative value).
+ORDER_RANGE = (1.0, 3.0)
+ORDER_TEXT = "Order from the three finest grids only, accepted in [1, 3] (else the finest value)"
+
+
+def estimate(f, d):
+    """{value, error, order, note | error_estimate} of values f on spacings d (coarse to fine)."""
+    p = order(f[-3:], d[-3:])
+    if p is None:
+        return dict(value=f[-1], error=abs(f[-1] - f[-2]), order=None,
+                    note="not monotone on the three finest grids: finest value, error = last change")
+    if not ORDER_RANGE[0] <= p <= ORDER_RANGE[1]:
+        return dict(value=f[-1], error=abs(f[-1] - f[-2]), order=p,
+                    note=f"observed order {p:.2f} outside [1, 3]: finest value, error = last change")
+    v = extrapolate(f[-3:], d[-3:], p)
+    if len(f) >= 4:
+        p2 = order(f[-4:-1], d[-4:-1])
+        v2 = extrapolate(f[-4:-1], d[-4:-1], p2) if p2 else f[-2]
+        return dict(value=v, error=abs(v - v2), order=p, error_estimate="difference of the two finest extrapolations")
+    return dict(value=v, error=1.25 * abs(f[-1] - f[-2]) / ((d[-2] / d[-1]) ** p - 1.0), order=p,
+                error_estimate="GCI (Fs = 1.25)")
+
+
+def spacings(row):
+    """Δ/a of a committed row's grids, from its per_grid keys ("a/6.4" → 1/6.4)."""
+    return [1.0 / float(k.split("/")[1]) for k in row["per_grid"]]
+
+
+def table_line(r):
+    o = "—" if r["order"] is None else f"{r['order']:.2f}"
+    return (f"| {r['h']:.2f} | {r['quantity']} | " + " | ".join(f"{v:.5g}" for v in r["per_grid"].values())
+            + f" | {o} | {r['value']:.5g} | {r['error']:.2g} |")
+
+
 def attr(f, key):
     v = f.attrs[key]
     v = v.decode() if isinstance(v, bytes) else v
@@ -160,41 +196,25 @@ def sequence(rundir):
                  for path, (_, q, _) in zip(paths, tables)]
             d = [L / n for n in cells]  # Δ/a (a = 1)
             conv = [bool(q["converged"][index(q, h)]) for _, q, _ in tables]
-            p = order(f[-3:], d[-3:])
             row = {"h": round(float(h), 4), "eps": eps, "quantity": name,
                    "per_grid": {f"a/{1 / x:.3g}": v for x, v in zip(d, f)},
                    "converged": dict(zip([f"a/{1 / x:.3g}" for x in d], conv))}
-            if p is None:
-                row.update(value=f[-1], error=abs(f[-1] - f[-2]), order=None,
-                           note="not monotone on the three finest grids: finest value, "
-                                "error = last change")
-            else:
-                v = extrapolate(f[-3:], d[-3:], p)
-                if len(f) >= 4:
-                    p2 = order(f[-4:-1], d[-4:-1])
-                    v2 = extrapolate(f[-4:-1], d[-4:-1], p2) if p2 else f[-2]
-                    err, how = abs(v - v2), "difference of the two finest extrapolations"
-                else:
-                    err, how = 1.25 * abs(f[-1] - f[-2]) / ((d[-2] / d[-1]) ** p - 1.0), "GCI (Fs = 1.25)"
-                row.update(value=v, error=err, order=p, error_estimate=how)
+            row.update(estimate(f, d))
             rows.append(row)
     grids = ", ".join(f"a/{n / L:.3g}" for n in [n for n, _, _ in tables])
-    held = ", ".join(f"{h:g}" for h in common)
+    held = ", ".join(f"{round(h, 2):g}" for h in common)
     md = ["", f"## ε = {eps:g}, h = {held}", "",
           f"NH capsule, λ = 1, ε = {eps}, 2562 nodes, Re = {attr(f0, 'flow.reynolds')}, box "
           f"{' × '.join(f'{x:g}' for x in attr(f0, 'fronttrack.domain'))} (a = 1), kernel "
           f"`{attr(f0, 'fronttrack.kernel')}`, base-flow advection "
           f"`{attr(f0, 'fronttrack.base_advection') if 'fronttrack.base_advection' in f0.attrs else 'explicit'}` "
           f"(of the coarsest run); grids Δ = {grids}.",
-          "Order from the three finest grids only; error: "
+          ORDER_TEXT + "; error: "
           + ("difference of the two finest extrapolations." if len(tables) >= 4 else "GCI with Fs = 1.25."),
           "",
           "| h | quantity | " + " | ".join(f"a/{n / L:.3g}" for n, _, _ in tables) + " | order | extrapolated | error |",
           "|---|---|" + "---|" * len(tables) + "---|---|---|"]
-    for r in rows:
-        o = "—" if r["order"] is None else f"{r['order']:.2f}"
-        md.append(f"| {r['h']:.2f} | {r['quantity']} | " + " | ".join(f"{v:.5g}" for v in r["per_grid"].values())
-                  + f" | {o} | {r['value']:.5g} | {r['error']:.2g} |")
+    md += [table_line(r) for r in rows]
     return rows, md, float(q0["h"][0])
 
 
@@ -209,7 +229,29 @@ def merge(out, rows, md):
         text = (out / "grid_sequence.md").read_text().split("\n")
     except (OSError, ValueError) as e:
         sys.exit(f"grid_sequence.py --merge: no committed tables to merge into in {out} ({e})")
-    merged = [r for r in old if key(r) not in new] + rows
+    # The kept rows are re-estimated from their per-grid values with the current rules, and their
+    # table lines redrawn (the rules are the same for every sequence).
+    kept = []
+    for r in old:
+        if key(r) not in new:
+            r = {k: v for k, v in r.items() if k not in ("value", "error", "order", "note", "error_estimate")}
+            r.update(estimate(list(r["per_grid"].values()), spacings(r)))
+            kept.append(r)
+    merged = kept + rows
+    text = [ORDER_TEXT + line[len("Order from the three finest grids only"):]
+            if line.startswith("Order from the three finest grids only;") else line for line in text]
+    eps_of = None
+    for i, line in enumerate(text):
+        if line.startswith("## ε = "):
+            eps_of = float(line[len("## ε = "):].split(",")[0])
+        elif line.startswith("## "):
+            eps_of = None
+        elif eps_of is not None and line.startswith("| ") and not line.startswith("| h |"):
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            match = [r for r in kept if key(r) == (round(eps_of, 3), round(float(cells[0]), 2))
+                     and r["quantity"] == cells[1]]
+            if match:
+                text[i] = table_line(match[0])
     sections, cur = [], []
     for line in text:
         if line.startswith("## ") and cur:
