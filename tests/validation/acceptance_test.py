@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The acceptance table's BEM mesh extrapolation (validation/ft/acceptance.py, bem_mesh_value)
 held values (validation/ft/held_value.py) and the grid step redone for committed rows
-(regrid) on synthetic input. Mesh sequences: an exact second-order sequence is extrapolated to
+(regrid) and the FT grid sequences' extrapolation (grid_sequence.estimate) on synthetic input. Mesh sequences: an exact second-order sequence is extrapolated to
 its limit with order 2; a non-monotone one, or one whose observed order is outside [1, 3], is
 not extrapolated. Run by ctest (Validation.acceptance)."""
 import os
@@ -85,6 +85,29 @@ if abs(r["ft"] - (0.0600 + 0.002 - 0.0014)) > 1e-15 or r["status"] != "fail":
 r = regrid(row, {})
 if abs(r["ft"] - (0.061 + 0.002)) > 1e-15 or r["grid"] != "finest grid, not extrapolated" or r["status"] != "fail":
     fail.append(f"regrid without grid entry: {r['ft']}, {r['grid']}, {r['status']}")
+
+# grid_sequence.estimate (FT grid sequences): an exact order-2 sequence on Δ = a/6.4, a/9.6, a/12.8
+# is extrapolated to its limit; with a fourth grid the error is the difference of the two
+# extrapolations (0 here); an observed order outside [1, 3] (here 0.5 and 4) or a non-monotone
+# sequence gives the finest value with the last change as its error.
+from grid_sequence import estimate  # noqa: E402
+
+d3 = [1 / 6.4, 1 / 9.6, 1 / 12.8]
+e = estimate([0.02 + 0.3 * x ** 2 for x in d3], d3)
+if abs(e["value"] - 0.02) > 1e-12 or abs(e["order"] - 2) > 1e-6 or "GCI" not in e["error_estimate"]:
+    fail.append(f"grid order 2: {e}")
+d4 = d3 + [1 / 16]
+e = estimate([0.02 + 0.3 * x ** 2 for x in d4], d4)
+if abs(e["value"] - 0.02) > 1e-12 or e["error"] > 1e-12:
+    fail.append(f"grid order 2, four grids: {e}")
+for p_obs in (0.5, 4.0):
+    f3 = [0.02 + 0.3 * x ** p_obs for x in d3]
+    e = estimate(f3, d3)
+    if e["value"] != f3[-1] or abs(e["error"] - abs(f3[-1] - f3[-2])) > 1e-15 or "outside [1, 3]" not in e["note"]:
+        fail.append(f"grid order {p_obs}: {e}")
+e = estimate([0.03, 0.02, 0.025], d3)
+if e["value"] != 0.025 or e["order"] is not None:
+    fail.append(f"grid non-monotone: {e}")
 
 for f in fail:
     print("FAIL", f)
