@@ -131,8 +131,9 @@ def sample(run_dir):
 
 
 def fit(samples):
-    """Per class: c, p of seconds per t′ = c ε^(−p) (least squares in logs), and the median
-    fraction of the requested time that quasi-steady runs simulate."""
+    """Per class: c, p of seconds per t′ = c ε^(−p) (p by least squares in logs, c the mean of
+    the runs' rates at that p), and the mean fraction of the requested time that quasi-steady
+    runs simulate."""
     classes = {}
     for s in samples:
         classes.setdefault(s["class"], []).append(s)
@@ -144,11 +145,14 @@ def fit(samples):
         if len(set(round(x, 6) for x in xs)) >= 2:
             mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
             p = -sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-        c = math.exp(sum(y + p * x for x, y in zip(xs, ys)) / len(ys))
-        qs = sorted(min(1.0, s["t_sim"] / s["t_req"]) for s in ss if s["mode"] == "quasi-steady")
+        # c and the steady fraction as arithmetic means (p from the log fit): the model's sums
+        # over a suite are then unbiased, whereas the geometric mean and the median steady
+        # fraction put the paper suite's first stages 15–25 % low.
+        c = sum(math.exp(y + p * x) for x, y in zip(xs, ys)) / len(ys)
+        qs = [min(1.0, s["t_sim"] / s["t_req"]) for s in ss if s["mode"] == "quasi-steady"]
         out[key] = {"c": c, "p": p, "runs": len(ss),
                     "eps": [min(s["eps"] for s in ss), max(s["eps"] for s in ss)],
-                    "steady_fraction": qs[len(qs) // 2] if qs else 1.0,
+                    "steady_fraction": sum(qs) / len(qs) if qs else 1.0,
                     "from": sorted(s["run"] for s in ss)}
     return out
 
