@@ -37,8 +37,6 @@ std::string host() {
   return buf;
 }
 
-// Inside a parallel region (bemcapsule's held heights, one per thread) the team is the run's
-// parallelism; outside it, the threads a parallel region would get.
 // The fields of the fixed-length stamp (build_info.hpp): "CAPS-PROVENANCE[" (16 characters),
 // the commit (40), "|", the dirty flag (7), "]"; trailing blanks are padding.
 static_assert(sizeof(build::provenance_stamp) == 16 + 40 + 1 + 7 + 1 + 1,
@@ -51,6 +49,8 @@ std::string stamp_field(std::size_t begin, std::size_t width) {
 std::string git_commit() { return stamp_field(16, 40); }
 std::string git_dirty() { return stamp_field(57, 7); }
 
+// Inside a parallel region (bemcapsule's held heights, one per thread) the team is the run's
+// parallelism; outside it, the threads a parallel region would get.
 int threads() { return omp_in_parallel() ? omp_get_num_threads() : omp_get_max_threads(); }
 
 std::string short_build() {

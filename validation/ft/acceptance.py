@@ -158,48 +158,42 @@ def main():
                     row["box"] = box if q in ("v_lat", "v_slip") else None  # S, D: not modelled
                     row["inertia"] = hi[q] - lo[q] if len(res) > 1 else None
                     row["inertia_re"] = (res[-1], res[0]) if len(res) > 1 else None
-                    # Grid-extrapolated raw value at the larger Re (the grid sequence's Re, 0.05
-                    # unless it says): raw_inf; then FT compared = raw_inf − box − inertia.
-                    g, iso = grid.get((eps, h, q + "_isolated")), True
-                    if g is None:
-                        g, iso = grid.get((eps, h, q)), False
-                    at_hi = hi if len(res) > 1 else lo
-                    if g is not None:
-                        raw_inf = g[0] + (box if iso else 0.0)
-                        row.update(grid="extrapolated", ft_grid=raw_inf, ft_grid_error=g[1],
-                                   grid_share=at_hi[q] - raw_inf)
-                        ft_val = raw_inf - box - (row["inertia"] or 0.0)
-                    else:
-                        row.update(grid="finest grid, not extrapolated", grid_share=None)
-                        ft_val = lo[q] - box
-                    row["ft"] = ft_val
+                    grid_step(row, grid)
                 if "ft" in row and "bem" in row:
-                    row["rel"] = (row["ft"] - row["bem"]) / abs(row["bem"])
-                    row["status"] = "pass" if abs(row["rel"]) <= TOL[q] else "fail"
+                    judge(row)
                 table.append(row)
     write(table, ft, bem, a)
 
 
-def regrid(r, grid):
-    """A committed row (its runs not at hand) with the FT grid step redone from the grid file, as
-    main() does it: raw_inf from the extrapolated value, FT compared = raw_inf − box − inertia."""
-    r = dict(r)
-    if "ft_raw" not in r:
-        return r
-    q, box, inertia = r["quantity"], r.get("box") or 0.0, r.get("inertia") or 0.0
-    g, iso = grid.get((r["eps"], r["h"], q + "_isolated")), True
+def grid_step(row, grid):
+    """The FT value compared, from the row's ft_raw (smallest Re, run grid), box and inertia: the
+    grid-extrapolated raw value at the larger Re (the grid sequence's Re, 0.05 unless it says),
+    raw_inf = extrapolated isolated value + box (or the extrapolated raw value), then
+    FT = raw_inf − box − inertia; without a grid entry, ft_raw − box."""
+    q, box, inertia = row["quantity"], row.get("box") or 0.0, row.get("inertia") or 0.0
+    g, iso = grid.get((row["eps"], row["h"], q + "_isolated")), True
     if g is None:
-        g, iso = grid.get((r["eps"], r["h"], q)), False
-    at_hi = r["ft_raw"] + inertia
+        g, iso = grid.get((row["eps"], row["h"], q)), False
     if g is not None:
         raw_inf = g[0] + (box if iso else 0.0)
-        r.update(grid="extrapolated", ft_grid=raw_inf, ft_grid_error=g[1], grid_share=at_hi - raw_inf,
-                 ft=raw_inf - box - inertia)
+        row.update(grid="extrapolated", ft_grid=raw_inf, ft_grid_error=g[1],
+                   grid_share=row["ft_raw"] + inertia - raw_inf, ft=raw_inf - box - inertia)
     else:
-        r.update(grid="finest grid, not extrapolated", grid_share=None, ft=r["ft_raw"] - box)
-    if "bem" in r:
-        r["rel"] = (r["ft"] - r["bem"]) / abs(r["bem"])
-        r["status"] = "pass" if abs(r["rel"]) <= r["tolerance"] else "fail"
+        row.update(grid="finest grid, not extrapolated", grid_share=None, ft=row["ft_raw"] - box)
+
+
+def judge(row):
+    row["rel"] = (row["ft"] - row["bem"]) / abs(row["bem"])
+    row["status"] = "pass" if abs(row["rel"]) <= row["tolerance"] else "fail"
+
+
+def regrid(r, grid):
+    """A committed row (its runs not at hand) with the FT grid step redone from the grid file."""
+    r = dict(r)
+    if "ft_raw" in r:
+        grid_step(r, grid)
+        if "bem" in r:
+            judge(r)
     return r
 
 

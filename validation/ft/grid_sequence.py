@@ -19,6 +19,7 @@ import sys
 import h5py
 import numpy as np
 
+from acceptance import ORDER_RANGE
 from held_value import held_value
 
 QUANTITIES = {"S22": lambda q, i: q["S_mem"][i][1][1] + q["S_vrat"][i][1][1],
@@ -65,10 +66,9 @@ def extrapolate(f, d, p):
     return f[2] + (f[2] - f[1]) / ((d[1] / d[2]) ** p - 1.0)
 
 
-# Observed orders accepted for an extrapolation, as for the BEM's meshes (acceptance.py): the
-# method is first to second order; outside [1, 3] the grids are not in the asymptotic range (an
+# Observed orders are accepted in the BEM meshes' ORDER_RANGE (acceptance.py), [1, 3]: the
+# method is first to second order; outside it the grids are not in the asymptotic range (an
 # order of 0.2 from noisy means extrapolated V_slip at ε = 0.6, h/a = 1.5 to a negative value).
-ORDER_RANGE = (1.0, 3.0)
 ORDER_TEXT = "Order from the three finest grids only, accepted in [1, 3] (else the finest value)"
 
 

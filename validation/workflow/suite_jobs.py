@@ -5,9 +5,10 @@ decides a run's result: the SHA-256 of the case file and of the solver binary, t
 the overrides, and their combined hash (the `hash` of run.json). It is rewritten only when
 that content changes, so a changed case, override or binary reruns exactly the runs it
 touches, and a rebuilt but identical binary reruns nothing. A solver binary is hashed with its
-provenance stamp (and the linker's build id, a hash of the file) masked (`binary_sha256`): the stamp holds the commit and the dirty flag
-(common/build_info.hpp.in), which change with every commit while the code may not, so a commit
-that changes no code leaves every run current; the run's own output still records its commit.
+provenance stamp and the linker's build id (a hash of the file) masked (`binary_sha256`): the
+stamp holds the commit and the dirty flag (common/build_info.hpp.in), which change with every
+commit while the code may not, so a commit that changes no code leaves every run current; the
+run's own output still records its commit.
 """
 import hashlib
 import json
@@ -19,16 +20,15 @@ _sha = {}
 FINAL = {"ok", "failed", "bad-input", "error"}
 
 
-def sha256_file(path):
-    """SHA-256 of a file, cached per (path, size, mtime) within one process."""
+def sha256_file(path, masked=False):
+    """SHA-256 of a file, cached per (path, size, mtime) within one process; masked: of its
+    bytes after mask_provenance (a solver binary)."""
     st = os.stat(path)
-    key = (path, st.st_size, st.st_mtime_ns)
+    key = (path, st.st_size, st.st_mtime_ns, masked)
     if key not in _sha:
-        h = hashlib.sha256()
         with open(path, "rb") as f:
-            for chunk in iter(lambda: f.read(1 << 20), b""):
-                h.update(chunk)
-        _sha[key] = h.hexdigest()
+            data = f.read()
+        _sha[key] = hashlib.sha256(mask_provenance(data) if masked else data).hexdigest()
     return _sha[key]
 
 
@@ -39,7 +39,7 @@ STAMP_LEN = len(STAMP) + 40 + 1 + 7 + 1
 BUILD_ID = (4).to_bytes(4, "little"), (3).to_bytes(4, "little") + b"GNU\0"
 
 
-def mask_stamp(data):
+def mask_provenance(data):
     """The bytes with every provenance stamp's fields and the build id blanked (markers kept)."""
     out, i = bytearray(data), 0
     while (i := out.find(STAMP, i)) >= 0:
@@ -58,14 +58,8 @@ def mask_stamp(data):
 
 
 def binary_sha256(path):
-    """SHA-256 of a solver binary with its provenance stamp and build id masked, cached like
-    sha256_file."""
-    st = os.stat(path)
-    key = ("binary", path, st.st_size, st.st_mtime_ns)
-    if key not in _sha:
-        with open(path, "rb") as f:
-            _sha[key] = hashlib.sha256(mask_stamp(f.read())).hexdigest()
-    return _sha[key]
+    """SHA-256 of a solver binary with its provenance stamp and build id masked."""
+    return sha256_file(path, masked=True)
 
 
 def run_hash(root, run, binary):
