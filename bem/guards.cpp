@@ -38,6 +38,24 @@ void StepGuard::check(const Evaluation& e, const Points& x_next, double t, doubl
   const SurfaceMesh& m = d_.mesh();
   if (auto err = volume_drift_error(volume(e.x, m.tri), V0_, t); !err.empty())
     throw SolverError(err);
+  const double worst = edge_change(e, x_next, dt);
+  if (!(worst <= kMaxEdgeChange)) {
+    char buf[300];
+    if (d_.case_params().bem.dt > 0)
+      std::snprintf(buf, sizeof buf, "t = %.4g: an edge changed by %.3g shortest edges in one step "
+                    "beyond the shear and its start velocity's (bound %.2g): the step went unstable; "
+                    "reduce bem.dt", t, worst, kMaxEdgeChange);
+    else
+      std::snprintf(buf, sizeof buf, "t = %.4g: an edge changed by %.3g shortest edges in one step "
+                    "beyond the shear and its start velocity's (bound %.2g): the adaptive step went "
+                    "unstable also at 1/16 of its length; lower bem.tolerance (now %.3g)", t, worst,
+                    kMaxEdgeChange, d_.case_params().bem.tolerance);
+    throw SolverError(buf);
+  }
+}
+
+double StepGuard::edge_change(const Evaluation& e, const Points& x_next, double dt) const {
+  const SurfaceMesh& m = d_.mesh();
   const double l_min = d_.particle().shortest_edge();
   const double strain = kMaxEdgeStrain * d_.case_params().flow.shear_rate * dt;
   double worst = 0;  // the largest change beyond the shear's share, in shortest edges
@@ -50,13 +68,7 @@ void StepGuard::check(const Evaluation& e, const Points& x_next, double t, doubl
     const double beyond = (c - strain * (e.x[ed[0]] - e.x[ed[1]]).norm()) / l_min;
     if (!(beyond <= worst)) worst = beyond;  // a NaN stays
   }
-  if (!(worst <= kMaxEdgeChange)) {
-    char buf[240];
-    std::snprintf(buf, sizeof buf, "t = %.4g: an edge changed by %.3g shortest edges in one step "
-                  "beyond the shear and its start velocity's (bound %.2g): the step went unstable; "
-                  "reduce bem.dt", t, worst, kMaxEdgeChange);
-    throw SolverError(buf);
-  }
+  return worst;
 }
 
 }  // namespace caps::bem

@@ -48,6 +48,10 @@ class StepGuard {
   explicit StepGuard(const Dynamics& d);
   // e: the evaluation at time t (its row is next); x_next: the positions after the step dt.
   void check(const Evaluation& e, const Points& x_next, double t, double dt) const;
+  // The largest change of an edge vector in the step beyond the shear's and the start
+  // velocity's share, in shortest edges (NaN when a position is); above kMaxEdgeChange the
+  // step is unstable. The adaptive step retries such a step (rkc.hpp) before check fails it.
+  double edge_change(const Evaluation& e, const Points& x_next, double dt) const;
 
  private:
   const Dynamics& d_;

@@ -120,6 +120,7 @@ double Rkc::step(Evaluation& e, double h_max) {
     since_rho_ = 0, fresh = true;
   }
   Evaluation next;
+  int refused = 0;
   for (;;) {
     double h = std::min(h_, h_max);
     bool cut = h_ > h_max;  // shortened to land on h_max (an output time)
@@ -134,6 +135,15 @@ double Rkc::step(Evaluation& e, double h_max) {
     stages(e, h, s, next);
     stats_.evaluations += s;
     const double err = error_norm(e, next, h);
+    if (err <= 1.0 && accept_ && refused < kUnstableRetries && !accept_(e, next, h)) {
+      ++stats_.refused, ++refused;
+      h_ = 0.5 * h;
+      if (!fresh) {  // ρ may have grown since the last estimate
+        estimate_rho(e);
+        since_rho_ = 0, fresh = true;
+      }
+      continue;
+    }
     if (err <= 1.0) {
       // Step controller of RKC: with the previous step's error (h_old, err_old) when known.
       double fac = 10.0;

@@ -13,6 +13,11 @@ TimeStepper::TimeStepper(const Dynamics& d, bool hold_height) : d_(d), hold_(hol
     auto eval = [&d, hold_height](const Points& x, Evaluation& e) { d.evaluate(x, e, hold_height); };
     // The first trial step is the explicit limit of a Heun step; the controller grows it.
     rkc_ = std::make_unique<Rkc>(eval, c.bem.tolerance, c.particle.radius, d.automatic_dt());
+    // The run's edge guard as the step's stability check: a step it would stop is retried.
+    guard_ = std::make_unique<StepGuard>(d);
+    rkc_->set_accept([g = guard_.get()](const Evaluation& from, const Evaluation& to, double h) {
+      return g->edge_change(from, to.x, h) <= kMaxEdgeChange;
+    });
   }
 }
 
@@ -76,12 +81,13 @@ long TimeStepper::evaluations() const {
 }
 
 std::string TimeStepper::summary() const {
-  char buf[200];
+  char buf[260];
   if (rkc_) {
     const RkcStats& s = rkc_->stats();
-    std::snprintf(buf, sizeof buf, "%ld adaptive steps (%ld rejected, at most %d stages, rho = %.3g "
-                  "from %ld estimates of %ld evaluations), %ld evaluations", s.steps, s.rejected,
-                  s.max_stages, s.rho, s.rho_estimates, s.rho_evaluations, evaluations());
+    std::snprintf(buf, sizeof buf, "%ld adaptive steps (%ld rejected, %ld refused as unstable, at "
+                  "most %d stages, rho = %.3g from %ld estimates of %ld evaluations), %ld "
+                  "evaluations", s.steps, s.rejected, s.refused, s.max_stages, s.rho,
+                  s.rho_estimates, s.rho_evaluations, evaluations());
   } else {
     std::snprintf(buf, sizeof buf, "%ld steps of %.4g, %ld evaluations", fixed_steps_, plan_.dt,
                   evaluations());

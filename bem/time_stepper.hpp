@@ -4,12 +4,14 @@
 //     per output interval), two evaluations per step;
 //   - bem.dt = 0 (default): adaptive Runge–Kutta–Chebyshev steps (rkc.hpp) at
 //     bem.tolerance × a per step; the stage count follows the measured stiffness, so stiff
-//     membranes need no hand-set step.
+//     membranes need no hand-set step. The run's edge guard (guards.hpp) is the step's
+//     stability check: a step it would stop is retried shorter (Rkc::set_accept).
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "dynamics.hpp"
+#include "guards.hpp"
 #include "rkc.hpp"
 
 namespace caps::bem {
@@ -36,6 +38,7 @@ class TimeStepper {
   const Dynamics& d_;
   bool hold_;
   StepPlan plan_{};
+  std::unique_ptr<StepGuard> guard_;  // the adaptive step's stability check
   std::unique_ptr<Rkc> rkc_;
   long fixed_steps_ = 0;
 };

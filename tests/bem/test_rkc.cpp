@@ -14,6 +14,7 @@
 #include "dynamics.hpp"
 #include "guards.hpp"
 #include "io/case_file.hpp"
+#include "io/solver_error.hpp"
 #include "rkc.hpp"
 #include "state_check.hpp"
 #include "time_stepper.hpp"
@@ -114,6 +115,90 @@ TEST(Rkc, ErrorFollowsTheToleranceAndStagesFollowTheStiffness) {
     EXPECT_GT(slope, 0.45) << i;
     EXPECT_LT(slope, 0.9) << i;
   }
+}
+
+namespace {
+
+// A stiffness that grows along the solution, on the first node pair only: y₃' = −k(y₄)(y₃ − y₁),
+// y₄' = 1, k = k₀ e^{g y₄}, with the rotation (y₁, y₂) as before (other pairs: k = 0). Between two ρ estimates (Rkc::kRhoInterval steps) k outgrows
+// the last estimate, as a deforming drop mesh's stiffness outgrows it; a step whose stage count
+// was set by the stale ρ amplifies the stiff mode. The fast part of a step is its change of
+// y₃ − y₁ beyond the start velocity's share, the analogue of the run's edge guard.
+struct GrowingStiffness {
+  double k0, g;
+  Rkc::Eval eval() const {
+    const double kk = k0, gg = g;
+    return rhs_only([kk, gg](const Points& y, Points& w) {
+      w.resize(y.size());
+      for (std::size_t n = 0; n < y.size(); n += 2) {
+        const double k = n == 0 ? kk * std::exp(gg * y[n + 1].x()) : 0.0;
+        w[n] = Vec3(y[n].y(), -y[n].x(), -k * (y[n].z() - y[n].x()));
+        w[n + 1] = Vec3(1.0, 0.0, 0.0);
+      }
+    });
+  }
+  static double fast_change(const Evaluation& from, const Evaluation& to, double h) {
+    double worst = 0;
+    for (std::size_t n = 0; n < from.x.size(); n += 2) {
+      const double d = (to.x[n].z() - to.x[n].x()) - (from.x[n].z() - from.x[n].x());
+      const double foreseen = h * (from.w[n].z() - from.w[n].x());
+      worst = std::max(worst, std::fmin(std::abs(d), std::abs(d - foreseen)));
+    }
+    return worst;
+  }
+};
+
+}  // namespace
+
+TEST(Rkc, StepRefusedByTheStabilityCheckIsRetriedAfterAFreshStiffnessEstimate) {
+  // One stiff node pair among 1000: the RMS error norm dilutes its growing fast mode, as a few
+  // unstable edges of a 2562-node drop mesh were diluted, so the tolerance alone lets unstable
+  // steps through and the run collapses. With the check the accepted steps all pass it and the
+  // stiff pair stays on its slow manifold (|y₃ − y₁| ≈ |y₂|/k ≤ 1e-3).
+  const GrowingStiffness ode{1e3, 1.0};  // k grows 20× to T
+  const double T = 3.0, tol = 1e-3, bound = 1e-2;
+  auto run = [&](bool check, double& worst, double& off_manifold) {
+    Rkc rkc(ode.eval(), tol, 1.0, 1e-3);
+    if (check)
+      rkc.set_accept([&](const Evaluation& a, const Evaluation& b, double h) {
+        return GrowingStiffness::fast_change(a, b, h) <= bound;
+      });
+    Evaluation e;
+    Points y0{Vec3(1, 0, 1), Vec3(0, 0, 0)};
+    const int pairs = 1000;
+    for (int n = 1; n < pairs; ++n) y0.insert(y0.end(), {Vec3(0.5, -0.8, 0.5), Vec3(0, 0, 0)});
+    ode.eval()(y0, e);
+    double t = 0;
+    worst = 0, off_manifold = 0;
+    while (t < T - 1e-12) {
+      const Evaluation before = e;
+      double h = 0;
+      try {
+        h = rkc.step(e, T - t);
+      } catch (const SolverError&) {
+        off_manifold = INFINITY;  // collapsed: blown up
+        break;
+      }
+      t += h;
+      worst = std::max(worst, GrowingStiffness::fast_change(before, e, h));
+      off_manifold = std::max(off_manifold, std::abs(e.x[0].z() - e.x[0].x()));
+      if (!(off_manifold < 1e3)) break;  // blown up
+    }
+    return rkc.stats();
+  };
+  double worst_on = 0, off_on = 0, worst_off = 0, off_off = 0;
+  const RkcStats with = run(true, worst_on, off_on), without = run(false, worst_off, off_off);
+  std::printf("with the check: %ld steps, %ld refused, %ld rejected, worst fast change %.3g, "
+              "|y3 - y1| <= %.3g\nwithout: %ld steps, %ld rejected, worst %.3g, |y3 - y1| <= %.3g\n",
+              with.steps, with.refused, with.rejected, worst_on, off_on, without.steps,
+              without.rejected, worst_off, off_off);
+  EXPECT_GT(with.refused, 0);
+  EXPECT_LE(worst_on, bound);
+  EXPECT_LT(off_on, 1e-3);
+  // The scenario needs the check: without it a step passes that the check refuses, or the
+  // stiff mode leaves the manifold (a collapsed run counts as off it).
+  EXPECT_TRUE(worst_off > bound || !(off_off < 1e-3)) << worst_off << " " << off_off;
+  EXPECT_EQ(without.refused, 0);
 }
 
 namespace {
