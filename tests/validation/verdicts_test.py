@@ -156,6 +156,22 @@ check("eps_cr out of range fails", verdict(crit(0.25, caps6), "eps_cr", "bem"), 
 check("eps_cr at the largest eps is not testable", verdict(crit(0.2, [0.05, 0.1, 0.2]), "eps_cr", "bem"), V.UNTESTABLE)
 check("eps_cr with a zero interval is not testable", verdict(crit(0.15, caps6, 0.0), "eps_cr", "bem"), V.UNTESTABLE)
 
+# β of (4.19): judged at the largest ε of the λ sweeps, and only when that ε is large (β still
+# rises with ε at small ε): a β of 0.2 at ε = 0.1 alone is not testable.
+def beta_fits(*eps_beta):
+    a = analysis([])
+    a["fits"]["viscosity_ratio"] = [{"solver": "ft", "type": "capsule", "h": 1.5, "capillary": e,
+                                     "lambda": [0.5, 1, 2, 3, 5, 10],
+                                     "fit": {"converged": True, "beta": {"value": b, "ci95": 0.01}}}
+                                    for e, b in eps_beta]
+    return a
+
+
+tol = CLAIMS["beta"]["tol"]
+check("beta at large eps inside tol holds", verdict(beta_fits((0.1, 0.05), (0.6, 0.2 + 0.9 * tol)), "beta", "ft"), V.HOLDS)
+check("beta at large eps outside tol fails", verdict(beta_fits((0.1, 0.2), (0.6, 0.2 + 1.1 * tol)), "beta", "ft"), V.FAILS)
+check("beta at small eps only is not testable", verdict(beta_fits((0.1, 0.2)), "beta", "ft"), V.UNTESTABLE)
+
 # Every claim in verdicts.toml has a rule, and an empty analysis is not testable everywhere.
 empty = analysis([])
 for key, c, res in V.judge(empty, CLAIMS):

@@ -275,6 +275,9 @@ def beta(a, c, solver):
     b = top["fit"]["beta"]
     note = ", ".join(f"ε = {f['capillary']:g}: {f['fit']['beta']['value']:.3f} ± {f['fit']['beta']['ci95']:.3f}"
                      for f in sorted(fits, key=lambda f: f["capillary"]))
+    if top["capillary"] < c["eps_min"] - 1e-9:  # β still rises with ε there: not the claim's regime
+        return result(b["value"], UNTESTABLE, len(top["lambda"]), len(out),
+                      f"no λ sweep at ε ≥ {c['eps_min']:g} (the claim is about large ε); {note}")
     return result(b["value"], within(b["value"], c["claimed"], c["tol"]), len(top["lambda"]), len(out),
                   f"at the largest ε; {note}")
 
