@@ -19,7 +19,10 @@ def suite(rep):
                     f"{s['host_cores']}-core machine. ")
                  + "Wall time of the whole suite: "
                  + (f"{fmt(full / 60, 3)} min in one invocation" if full else
-                    "not measured in one invocation (runs were skipped or resumed)")
+                    "not measured in one invocation (runs were skipped, resumed or run in stages)"
+                    + (f"; the runs executed during {fmt(s['busy_wall_s'] / 60, 3)} min of wall time "
+                       f"(the union of their own intervals, overlaps once) and used "
+                       f"{fmt(s['sum_run_cpu_s'] / 60, 3)} CPU-min" if s.get("busy_wall_s") else ""))
                  + f" (estimated beforehand: {fmt(s['estimated_s'] / 60, 3)} min); the runs' "
                  f"own wall times sum to {fmt(s['sum_run_wall_s'] / 60, 3)} min. "
                  f"Finished {s['finished']}. "

@@ -55,6 +55,20 @@ def check(suite, out, report):
     return 0
 
 
+def busy_wall_s(records):
+    """Seconds during which at least one of the runs was executing: the length of the union of
+    their [finished − wall_s, finished] intervals. For a suite run in stages (or with runs kept
+    from earlier invocations) this is its measured wall time, overlaps counted once."""
+    spans = sorted((r["finished"] - r["wall_s"], r["finished"]) for r in records
+                   if isinstance(r.get("finished"), (int, float)) and isinstance(r.get("wall_s"), (int, float)))
+    total, end = 0.0, float("-inf")
+    for a, b in spans:
+        if b > end:
+            total += b - max(a, end)
+            end = b
+    return total
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("suite", choices=sorted(suites.RESOLUTION))
@@ -109,6 +123,8 @@ def main():
         "runs_executed_this_invocation": len(ran),
         "resumed_runs": sum(1 for r in records.values() if r.get("resumed")),
         "sum_run_wall_s": sum(r.get("wall_s", 0.0) for r in records.values()),
+        "sum_run_cpu_s": sum(r.get("cpu_s", 0.0) for r in records.values()),
+        "busy_wall_s": busy_wall_s(records.values()),
         "estimated_s": estimate / jobs,
         "counts": counts,
         "finished": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime(now)),
