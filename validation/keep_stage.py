@@ -3,8 +3,9 @@
 (`run_stage.sh SUITE SCRATCH ...`) to the committed one, without what the workflow and the
 analysis do not read, so that the full invocation later finds them current.
 
-usage: keep_stage.py SCRATCH DEST SUITE PREFIX...
+usage: keep_stage.py SCRATCH DEST SUITE PREFIX... [--exact]
   e.g. keep_stage.py /scratch/paperres validation/results paper fig06_ft fig10_ft
+  --exact: the PREFIX arguments are whole run ids (fig05_bem_eps0.1 without fig05_bem_eps0.15)
 
 For every run of SUITE whose id starts with a prefix and whose SCRATCH/SUITE/runs/ID/run.json
 has a final status (ok, failed, bad-input, error; a running or interrupted run is skipped):
@@ -66,13 +67,16 @@ def keep(run_dir, dest):
 
 
 def main(argv):
-    if len(argv) < 4:
+    if len([a for a in argv if a != "--exact"]) < 4:
         sys.exit(__doc__.split("\n\n")[1].strip())
+    exact = "--exact" in argv
+    argv = [a for a in argv if a != "--exact"]
     scratch, dest_root, suite, prefixes = argv[0], argv[1], argv[2], argv[3:]
     if suite not in suites.RESOLUTION:
         print(f"keep_stage.py: no suite '{suite}'", file=sys.stderr)
         return 2
-    ids = [r.id for r in suites.runs(suite) if any(r.id.startswith(p) for p in prefixes)]
+    ids = [r.id for r in suites.runs(suite)
+           if any(r.id == p if exact else r.id.startswith(p) for p in prefixes)]
     if not ids:
         print(f"keep_stage.py: no run of '{suite}' starts with {' '.join(prefixes)}", file=sys.stderr)
         return 2

@@ -60,6 +60,13 @@ with tempfile.TemporaryDirectory() as tmp:
     with h5py.File(os.path.join(dest, "smoke", "runs", ids[1], "diagnostics.h5"), "r") as h:
         check("a running run leaves the kept copy", h["diagnostics/D"][0] == 0.75)
     check("summary line", "1 runs kept, 1 skipped" in p.stdout)
+    # --exact: a whole id only (the first id less its last character matches nothing).
+    q = subprocess.run([sys.executable, KEEP, scratch, dest, "smoke", ids[0][:-1], "--exact"],
+                       capture_output=True, text=True)
+    check(f"--exact with a partial id refused ({q.returncode})", q.returncode == 2)
+    q = subprocess.run([sys.executable, KEEP, scratch, dest, "smoke", ids[0], "--exact"],
+                       capture_output=True, text=True)
+    check(f"--exact with the id keeps it ({q.stdout.strip()})", "1 runs kept, 0 skipped, of 1" in q.stdout)
     for args in (["nosuch", "fig"], ["smoke", "no_such_prefix"]):
         q = subprocess.run([sys.executable, KEEP, scratch, dest, *args], capture_output=True, text=True)
         check(f"{args} refused with exit 2 ({q.returncode})", q.returncode == 2 and q.stderr.count("\n") == 1)
