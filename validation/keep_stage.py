@@ -67,10 +67,11 @@ def keep(run_dir, dest):
 
 
 def main(argv):
-    if len([a for a in argv if a != "--exact"]) < 4:
-        sys.exit(__doc__.split("\n\n")[1].strip())
     exact = "--exact" in argv
     argv = [a for a in argv if a != "--exact"]
+    if len(argv) < 4:
+        print(__doc__.split("\n\n")[1].strip(), file=sys.stderr)
+        return 2
     scratch, dest_root, suite, prefixes = argv[0], argv[1], argv[2], argv[3:]
     if suite not in suites.RESOLUTION:
         print(f"keep_stage.py: no suite '{suite}'", file=sys.stderr)
@@ -78,7 +79,8 @@ def main(argv):
     ids = [r.id for r in suites.runs(suite)
            if any(r.id == p if exact else r.id.startswith(p) for p in prefixes)]
     if not ids:
-        print(f"keep_stage.py: no run of '{suite}' starts with {' '.join(prefixes)}", file=sys.stderr)
+        print(f"keep_stage.py: no run of '{suite}' {'is' if exact else 'starts with'} "
+              f"{' '.join(prefixes)}", file=sys.stderr)
         return 2
     kept, skipped = 0, 0
     for rid in ids:
