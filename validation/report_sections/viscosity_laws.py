@@ -39,7 +39,7 @@ def _fig11(rep):
         ax[0].semilogy(f["lambda"], f["v_lat"], MARKERS[i % len(MARKERS)], color=c,
                        label=f"{LABEL[f['solver']]} {f['type']} {f['capillary']:g} h={f['h']:.3g}")
         ax[0].semilogy(f["curve"]["lambda"], f["curve"]["v_lat"], "-", color=c, lw=0.8)
-        rows.append([LABEL[f["solver"]], f["type"], f["law"], f["capillary"], f["h"], len(f["lambda"]),
+        rows.append([LABEL[f["solver"]], f["type"], f["law"] if f["type"] == "capsule" else "", f["capillary"], f["h"], len(f["lambda"]),
                      ft["beta"]["value"], ft["beta"]["ci95"], ft["v_lat_lambda1"]["value"], ft["sigma"]])
         if f["type"] == "capsule" and abs(f["h"] - 1.5) < 0.02:
             beta_pts.append((f["capillary"], ft["beta"]["value"], ft["beta"]["ci95"], f["solver"]))
