@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # bemcapsule's run contract end to end on a tiny case: a fresh run never reuses or keeps an
 # older run's files (refused, or replaced with --force), a step far above the automatic one or
-# an endless run is refused before anything is written, and an unstable run stops with exit 3
-# before its first bad row.
+# an endless run is refused before anything is written, an unstable run stops with exit 3
+# before its first bad row, and 1 and 2 threads give the same held points.
 # Usage: bem_run_guards.sh BEMCAPSULE CAPS_SUMMARY PYTHON3 (with h5py)
 set -u
 bin=$1 summary=$2 py=$3
@@ -76,6 +76,28 @@ good = len(v) and np.all(np.isfinite(v)) and np.all(abs(v / v[0] - 1) <= 0.01) a
 print(f"{len(v)} rows, last t = {d['t'][-1]:.3g}, max |dV/V0| = {np.max(abs(v / v[0] - 1)):.2e}, max D = {D.max():.4f}")
 sys.exit(0 if good else 1)
 PY
+
+# 4. 1 and 2 threads give the same held points bit for bit, in both quasi-steady paths: heights
+#    one per thread (run_quasi_steady.cpp; the path of the paper suite's 2-thread drop) and
+#    bem.continuation, one height after another with the inner loops on every thread.
+for cont in false true; do
+  for t in 1 2; do
+    expect 0 "" run "$c" --quiet --out "$tmp/t${t}_$cont" --threads $t --set run.mode=quasi-steady \
+      --set bem.continuation=$cont --set run.t_end=1
+  done
+  "$py" - "$tmp/t1_$cont" "$tmp/t2_$cont" <<'PY' && ok "continuation=$cont: 1 and 2 threads equal" ||
+import h5py, sys, numpy as np
+a, b = sys.argv[1:]
+def same(x, y):
+    return all(np.array_equal(x[k][:], y[k][:], equal_nan=True) for k in x.keys()) and x.keys() == y.keys()
+q = [h5py.File(f"{d}/diagnostics.h5", "r")["quasi_steady"] for d in (a, b)]
+ok = len(q[0]["h"]) == 2 and same(*q)
+for h in ("h_1.5", "h_2"):
+    ok = ok and same(*(h5py.File(f"{d}/{h}/diagnostics.h5", "r")["diagnostics"] for d in (a, b)))
+sys.exit(0 if ok else 1)
+PY
+    bad "continuation=$cont: 1 and 2 threads differ"
+done
 
 [ $fail -eq 0 ] && echo "bem run guards: all passed"
 exit $fail
