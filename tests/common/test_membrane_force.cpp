@@ -10,6 +10,7 @@
 #include "membrane/elastic_membrane.hpp"
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/mesh_upkeep.hpp"
 
 using namespace caps;
 
@@ -159,4 +160,17 @@ TEST(MembraneForce, SameForcesWithOneAndTwoThreads) {
   omp_set_num_threads(2);
   drop.forces(y, D2);
   for (std::size_t n = 0; n < y.size(); ++n) EXPECT_EQ((D1[n] - D2[n]).norm(), 0.0);
+  // The area is an OpenMP reduction: equal to rounding (its partial sums differ in order).
+  omp_set_num_threads(1);
+  const double E1 = drop.energy(y);
+  omp_set_num_threads(2);
+  const double E2 = drop.energy(y);
+  EXPECT_NEAR(E1, E2, 1e-13 * E1);
+  // The drop's mesh velocity (mesh/mesh_upkeep.hpp): one node per iteration, no reduction.
+  Points u = randomly_deformed(m.x, 0.1, 5), W1, W2;
+  omp_set_num_threads(1);
+  drop_mesh_velocity(m, y, u, 10.0, W1);
+  omp_set_num_threads(2);
+  drop_mesh_velocity(m, y, u, 10.0, W2);
+  for (std::size_t n = 0; n < y.size(); ++n) EXPECT_EQ((W1[n] - W2[n]).norm(), 0.0);
 }
