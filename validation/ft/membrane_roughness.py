@@ -7,8 +7,8 @@ RUNDIR is an ftcapsule or bemcapsule output folder (case.toml, snapshots.h5, dia
 and every requested time t′ (the nearest snapshot; none within 0.5 ⇒ no row) it prints one markdown table row and, with --out,
 writes every value to a JSON file. Python 3 with numpy and h5py only.
 
-Positions. FT writes node positions wrapped into its periodic box; they are unwrapped in x and z relative to
-node 0 (x_k −= L_k round((x_k − x_k,0)/L_k)), the box L being the snapshot file's domain attribute if it has
+Positions. FT writes node positions wrapped into its periodic box; they are unwrapped in x and z along the
+mesh's edges from node 0 (each node at the image nearest a placed neighbour), the box L being the snapshot file's domain attribute if it has
 one, else case.toml [fronttrack] domain. BEM is unbounded in x and z and is used as written. The solver is
 taken from diagnostics.h5's "solver" attribute (else run.json, else: flow.h5 present ⇒ FT).
 
@@ -107,25 +107,45 @@ def read_snapshot(run, t, box):
         steps = snapshot_times(f)
         near = min(steps, key=lambda s: abs(s - t))
         g = f[steps[near]]
-        x = unwrap(g["x"][...], box)
         tri = g["tri"][...].astype(np.int64)
+        x = unwrap(g["x"][...], box, tri)
         stored = {k: g[k][...] for k in ("tension_2", "area_dilation") if k in g}
         g0 = f[steps[min(steps)]]
         if min(steps) != 0.0:
             raise SystemExit(f"{run}: no t' = 0 snapshot for the reference mesh (first is {min(steps)})")
-        x0 = unwrap(g0["x"][...], box)
+        x0 = unwrap(g0["x"][...], box, g0["tri"][...].astype(np.int64))
         if not np.array_equal(g0["tri"][...], g["tri"][...]):
             raise SystemExit(f"{run}: the triangulation changed between t' = 0 and t' = {near}")
     return near, x, x0, tri, stored
 
 
-def unwrap(x, box):
-    """Undo the periodic wrap in x and z (FT); box None: unbounded (BEM), returned as is."""
+def unwrap(x, box, tri):
+    """Undo the periodic wrap in x and z (FT) along the mesh's edges: from node 0, each node is
+    put at the periodic image nearest an already placed neighbour (edges are far shorter than
+    half the box, while the capsule itself may span more than half of it, as in L_z = 5a).
+    box None: unbounded (BEM), returned as is."""
     x = np.array(x, float)
     if box is None:
         return x
-    for k in (0, 2):
-        x[:, k] -= box[k] * np.round((x[:, k] - x[0, k]) / box[k])
+    n = len(x)
+    nbr = [[] for _ in range(n)]
+    for a, b, c in tri:
+        nbr[a] += (b, c)
+        nbr[b] += (c, a)
+        nbr[c] += (a, b)
+    placed = np.zeros(n, bool)
+    placed[0] = True
+    stack = [0]
+    while stack:
+        i = stack.pop()
+        for j in nbr[i]:
+            if not placed[j]:
+                for k in (0, 2):
+                    x[j, k] -= box[k] * np.round((x[j, k] - x[i, k]) / box[k])
+                placed[j] = True
+                stack.append(j)
+    if not placed.all():
+        raise SystemExit("membrane mesh is not connected: cannot unwrap it")
     return x
 
 
