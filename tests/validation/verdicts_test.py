@@ -72,6 +72,10 @@ check("(4.17) inside tol holds", verdict(analysis([good]), "stresslet_far", "bem
 bad = copy.deepcopy(good)
 bad["points"][-1]["v_stresslet"] = 0.01 / (1 - 1.5 * tol)
 check("(4.17) outside tol fails", verdict(analysis([bad]), "stresslet_far", "bem"), V.FAILS)
+# A held point's height is its centroid's mean: 2.49998 for a nominal 2.5 belongs to h ≥ 2.5.
+drift = run("bem", 0.3, [point(h, 0.01, 0.02, v_stresslet=0.01) for h in (1.5, 2.0, 2.49998, 3.0)])
+drift["points"][2]["v_stresslet"] = 0.01 / (1 - 1.5 * tol)
+check("(4.17): a held point 2e-5 below h/a = 2.5 counts", verdict(analysis([drift]), "stresslet_far", "bem"), V.FAILS)
 unsteady = copy.deepcopy(bad)
 for p in unsteady["points"]:
     p["converged"] = 0

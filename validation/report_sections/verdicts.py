@@ -13,6 +13,10 @@ import tomllib
 
 HOLDS, FAILS, UNTESTABLE = "holds", "does not hold", "not testable here"
 SOLVERS = ("bem", "ft")
+# A held point's height is its centroid's mean over the window: a held BEM capsule sits at
+# 2.49998 for a nominal 2.5, a drop up to 0.005 away. Heights are matched to the nominal ones of
+# the claims within this (the heights of a sweep are ≥ 0.25 apart).
+H_TOL = 0.02
 
 
 def load_claims(path):
@@ -142,12 +146,19 @@ def collapse(a, c, solver):
                 and r["params"].get("mode") != "quasi-steady" and r["figure"] == "fig03_04"
                 and r["params"].get("wall", True) and not r["id"].startswith("results_")]
     used, out = held(a, solver, lambda r: nh1(r) and r["params"]["capillary"] == 0.6)
-    ref = {round(p["h"], 2): p["v_lat"] for _, p in used}  # the raw V (releases are not box-corrected)
-    dev = []
+    # The raw V (releases are not box-corrected). Several steady held runs at one height (the
+    # ε sweep's and the longer tank-treading one's) enter with their mean, not the last one read.
+    at = {}
+    for _, p in used:
+        at.setdefault(round(p["h"], 2), []).append(p["v_lat"])
+    ref = {hk: sum(v) / len(v) for hk, v in at.items()}
+    dev, seen = [], set()
     for r in releases:
         for p in r["points"]:
             hk = round(p["h"], 2)
-            if p["source"] == "crossing" and hk in ref:
+            key = (r["id"], hk, round(p.get("t", 0.0), 6))  # a crossing listed twice counts once
+            if p["source"] == "crossing" and hk in ref and key not in seen:
+                seen.add(key)
                 dev.append((p["v_lat"] / ref[hk] - 1, r["id"], hk))
     heights = {d[2] for d in dev}
     if len(heights) < c["min_heights"]:
@@ -189,15 +200,15 @@ def extrapolated_ft(a, h_min):
     the front tracking is grid-extrapolated in both (Δ → 0, box-corrected, inertia-free), h ≥ h_min."""
     pts = {}
     for r in a.get("acceptance") or []:
-        if r.get("grid") == "extrapolated" and finite(r.get("ft")) and r["h"] >= h_min - 1e-6:
+        if r.get("grid") == "extrapolated" and finite(r.get("ft")) and r["h"] >= h_min - H_TOL:
             pts.setdefault((r["eps"], r["h"]), {})[r["quantity"]] = r["ft"]
     return [(e, h, q["v_lat"], q["S22"]) for (e, h), q in sorted(pts.items()) if "v_lat" in q and "S22" in q]
 
 
 def stresslet_far(a, c, solver):
     used, out = held(a, solver, nh1)
-    pts = [(r, p) for r, p in used if p["h"] >= c["h_min"] - 1e-6 and finite(p.get("v_stresslet"))]
-    n_out = sum(1 for _, p in out if p["h"] >= c["h_min"] - 1e-6)
+    pts = [(r, p) for r, p in used if p["h"] >= c["h_min"] - H_TOL and finite(p.get("v_stresslet"))]
+    n_out = sum(1 for _, p in out if p["h"] >= c["h_min"] - H_TOL)
     ratios = [v_lat(r, p) / p["v_stresslet"] for r, p in pts]
     ext = extrapolated_ft(a, c["h_min"]) if solver == "ft" else []
     if ext:
@@ -266,9 +277,9 @@ def correlation_error(a, c, solver):
 
 def beta(a, c, solver):
     fits = [f for f in a["fits"]["viscosity_ratio"] if f["solver"] == solver and f["type"] == "capsule"
-            and abs(f["h"] - 1.5) < 0.02 and f["fit"]["converged"]]
+            and abs(f["h"] - 1.5) < H_TOL and f["fit"]["converged"]]
     used, out = held(a, solver, lambda r: r["params"]["type"] == "capsule" and r["params"]["law"] == "neo-hookean"
-                     and any(abs(p["h"] - 1.5) < 0.02 for p in r.get("points", [])))
+                     and any(abs(p["h"] - 1.5) < H_TOL for p in r.get("points", [])))
     if not fits:
         return untestable(f"fewer than {c['min_lambdas']} steady λ at one ε (h/a = 1.5)", len(used), len(out))
     top = max(fits, key=lambda f: f["capillary"])
@@ -332,9 +343,9 @@ def _laws_at15(a, solver):
     used, out = held(a, solver, lambda r: r["params"]["type"] == "capsule" and r["params"]["lambda"] == 1
                      and r["params"].get("wall", True))
     laws = {}
-    n_out = sum(1 for _, p in out if abs(p["h"] - 1.5) < 0.02)
+    n_out = sum(1 for _, p in out if abs(p["h"] - 1.5) < H_TOL)
     for r, p in used:
-        if abs(p["h"] - 1.5) < 0.02:
+        if abs(p["h"] - 1.5) < H_TOL:
             laws.setdefault(r["params"]["law_label"], {})[r["params"]["capillary"]] = (v_lat(r, p), v_slip(r, p))
     return laws, n_out
 
@@ -408,8 +419,8 @@ CLAIMS = {
     "laws_similar": laws_similar,
     "laws_stiff": laws_stiff,
     "drop_deformation": _drop_ratio("D", "D_shapira_haber", lambda c, p: True),
-    "drop_chan_leal": _drop_ratio("v_lat", "v_chan_leal_own_D", lambda c, p: p["h"] >= c["h_min"] - 1e-6),
-    "drop_slip": _drop_ratio("v_slip", "v_slip_shapira_haber", lambda c, p: abs(p["h"] - 1.5) < 0.02),
+    "drop_chan_leal": _drop_ratio("v_lat", "v_chan_leal_own_D", lambda c, p: p["h"] >= c["h_min"] - H_TOL),
+    "drop_slip": _drop_ratio("v_slip", "v_slip_shapira_haber", lambda c, p: abs(p["h"] - 1.5) < H_TOL),
 }
 
 
