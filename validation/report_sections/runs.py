@@ -94,8 +94,13 @@ def _fig04(rep, tr):
 
 
 def _releases(rep):
-    return [r for r in rep.runs if r.get("figure") == "fig03_04" and r["series"].get("t")
-            and r["summary"]["samples"] > 1]
+    tr = [r for r in rep.runs if r.get("figure") == "fig03_04" and r["series"].get("t")
+          and r["summary"]["samples"] > 1]
+    # A committed reference release (results_*) is drawn only where the suite has no release of
+    # its own with the same solver, start and resolution (in the paper suite it is the same run).
+    own = {(kind(r), r["params"].get("h0"), short_res(r)) for r in tr if not r["id"].startswith("results_")}
+    return [r for r in tr if not (r["id"].startswith("results_")
+                                  and (kind(r), r["params"].get("h0"), short_res(r)) in own)]
 
 
 def transient(rep):

@@ -1,7 +1,7 @@
 """Viscosity ratio and β of (4.19) (Figs. 10, 11) and the membrane laws (Fig. 12)."""
 import matplotlib.pyplot as plt
 
-from report_sections.common import COLOR, LABEL, MARKERS, at15, draw, eps, kind, legend, seed_note
+from report_sections.common import COLOR, LABEL, at15, draw, eps, fig_legend, kind, legend, seed_note
 
 
 def _lam(r, p):
@@ -23,7 +23,7 @@ def _fig10(rep):
         ax[axi].set(xlabel="λ", ylabel="V_lat/γ̇a", title=f"({'a' if typ == 'capsule' else 'b'}) {typ} {e:g}, h/a = 1.5")
         ax[axi + 2].set(xlabel="λ", ylabel="−S₂₂", title=f"({'a' if typ == 'capsule' else 'b'}, inset) {typ}")
         legend(ax[axi], loc="upper right")
-        legend(ax[axi + 2], loc="upper right", fontsize=7)
+        legend(ax[axi + 2], loc="upper right")
     seed_note(ax[0], "seed: V_lat falls with λ", (0.03, 0.1))
     rep.save(fig, "fig10.png", "Fig. 10(a), (b): V_lat and the stresslet parts against λ at h/a = 1.5 "
                                "(ε = 0.3 capsule, Ca = 0.2 drop). " + rep.counts(
@@ -35,21 +35,24 @@ def _fig11(rep):
     rows, beta_pts = [], []
     for i, f in enumerate(rep.a["fits"]["viscosity_ratio"]):
         ft = f["fit"]
-        c = COLOR[f["solver"]]
-        ax[0].semilogy(f["lambda"], f["v_lat"], MARKERS[i % len(MARKERS)], color=c,
+        c = f"C{i % 10}"  # one colour per fit; circles BEM, diamonds FT
+        ax[0].semilogy(f["lambda"], f["v_lat"], "o" if f["solver"] == "bem" else "D", color=c,
                        label=f"{LABEL[f['solver']]} {f['type']} {f['capillary']:g} h={f['h']:.3g}")
         ax[0].semilogy(f["curve"]["lambda"], f["curve"]["v_lat"], "-", color=c, lw=0.8)
         rows.append([LABEL[f["solver"]], f["type"], f["law"] if f["type"] == "capsule" else "", f["capillary"], f["h"], len(f["lambda"]),
                      ft["beta"]["value"], ft["beta"]["ci95"], ft["v_lat_lambda1"]["value"], ft["sigma"]])
         if f["type"] == "capsule" and abs(f["h"] - 1.5) < 0.02:
             beta_pts.append((f["capillary"], ft["beta"]["value"], ft["beta"]["ci95"], f["solver"]))
+    labelled = set()
     for e, b, ci, k in sorted(beta_pts, key=lambda t: (t[0], t[3])):
-        ax[1].errorbar([e], [b], yerr=[ci if ci is not None else 0], fmt="o", color=COLOR[k])
+        ax[1].errorbar([e], [b], yerr=[ci if ci is not None else 0], fmt="o" if k == "bem" else "D",
+                       color=COLOR[k], label=None if k in labelled else f"{LABEL[k]} β (95 %)")
+        labelled.add(k)
     ax[1].axhline(0.2, color="k", ls=":", lw=1)
     seed_note(ax[1], "seed: β ≈ 0.2 at large ε (dotted)", (0.03, 0.97))
     ax[0].set(xlabel="λ", ylabel="V_lat/γ̇a", title="Fig. 11(a): steady points, lines (4.19) fitted")
     ax[1].set(xlabel="ε", ylabel="β", title="Fig. 11(b): β(ε) at h/a = 1.5, 95 % intervals")
-    legend(ax[0], loc="lower left", fontsize=7)
+    fig_legend(fig, ax, ncol=4)
     if not rows:
         ax[0].text(0.5, 0.5, "no set of ≥ 5 steady λ", transform=ax[0].transAxes, ha="center")
         ax[1].text(0.5, 0.5, "no β fit", transform=ax[1].transAxes, ha="center")
@@ -63,15 +66,16 @@ def _fig10cd(rep):
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     g = rep.groups(lambda r: r["params"]["type"] == "capsule" and r["params"]["law"] == "neo-hookean"
                    and r["params"]["capillary"] == 0.1, by=("lambda",))
-    for i, ((k, lam), rps) in enumerate(g.items()):
-        m = MARKERS[i % len(MARKERS)]
-        c = f"C{i % 10}"
+    lams = sorted({lam for (_, lam) in g})
+    for (k, lam), rps in g.items():
+        m = "o" if k == "bem" else "D"  # colour: λ, the same in both solvers; marker: the solver
+        c = f"C{lams.index(lam) % 10}"
         draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_lat"], c, m, f"{LABEL[k]} λ = {lam:g}")
         draw(ax[0], rps, lambda r, p: p["h"], lambda r, p: p["v_stresslet"], c, m, None, ls="--", lw=0.8, mfc="none")
         draw(ax[1], rps, lambda r, p: p["S22_a_over_h2"], lambda r, p: p["v_lat"], c, m, None, False)
     ax[0].set(xlabel="h/a", ylabel="V_lat/γ̇a", title="Fig. 10(c): ε = 0.1; dashed (4.17)")
     ax[1].set(xlabel="S₂₂(a/h)²", ylabel="V_lat/γ̇a", title="Fig. 10(d): ε = 0.1")
-    legend(ax[0], loc="upper right", fontsize=7, ncol=2)
+    fig_legend(fig, ax, ncol=6)
     rep.save(fig, "fig10cd.png", "Fig. 10(c), (d): simulated V_lat and the stresslet theory (4.17) "
                                  "at several λ, ε = 0.1.")
 
@@ -105,6 +109,7 @@ def membrane_laws(rep):
     ax[1].set(xlabel="ε", ylabel="V_slip/γ̇a", title="(b)")
     seed_note(ax[0], "seed: NH ≈ SK C=1 ≈ ES A=3;\nSK C=10 lower", (0.03, 0.97))
     seed_note(ax[1], "seed: SK C=10 higher slip", (0.03, 0.97))
-    legend(ax[0], loc="lower right", fontsize=7, ncol=2)
-    rep.save(fig, "fig12.png", "Fig. 12: V_lat and V_slip against ε for the membrane laws. " + rep.counts(
+    legend(ax[0], loc="lower right", ncol=2)
+    rep.save(fig, "fig12.png", "Fig. 12: V_lat and V_slip against ε for the membrane laws (FT: as "
+             "simulated in the paper's box; the verdicts use its box-corrected values). " + rep.counts(
         lambda r: r["params"]["type"] == "capsule" and r["params"]["lambda"] == 1, at15) + ".")
