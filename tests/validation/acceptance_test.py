@@ -109,6 +109,61 @@ e = estimate([0.03, 0.02, 0.025], d3)
 if e["value"] != 0.025 or e["order"] is not None:
     fail.append(f"grid non-monotone: {e}")
 
+# grid_sequence.py --merge with a finer grid alone: the committed sequence (a/6.4, a/9.6, a/12.8
+# of an exact order-2 law at ε = 0.3, h = 2) gains the a/16 run's value, is extrapolated from
+# the four grids to the law's limit with the two extrapolations' difference (0) as its error,
+# and its old section of the table is replaced, not repeated.
+import json  # noqa: E402
+import subprocess  # noqa: E402
+import tempfile  # noqa: E402
+
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+
+law = {"S22": (-5.3, 40.0), "v_lat": (0.033, 0.5), "v_slip": (0.05, 2.0), "D": (0.42, 0.3),
+       "v_lat_isolated": (0.034, 0.5), "v_slip_isolated": (0.03, 1.0)}
+value = lambda q, x: law[q][0] + law[q][1] * x ** 2
+with tempfile.TemporaryDirectory() as tmp:
+    out, runs = os.path.join(tmp, "interface"), os.path.join(tmp, "runs", "eps0.3", "n160")
+    os.makedirs(out)
+    os.makedirs(runs)
+    labels = {"a/6.4": 1 / 6.4, "a/9.6": 1 / 9.6, "a/12.8": 1 / 12.8}
+    committed = [{"h": 2.0, "eps": 0.3, "quantity": q, "per_grid": {k: value(q, x) for k, x in labels.items()},
+                  "converged": {k: True for k in labels}} for q in law]
+    with open(os.path.join(out, "grid_sequence.json"), "w") as f:
+        json.dump(committed, f)
+    with open(os.path.join(out, "grid_sequence.md"), "w") as f:
+        f.write("# Front-tracking grid sequences at held heights\n\n## ε = 0.3\n\n| h | quantity | a/6.4 | a/9.6 | "
+                "a/12.8 | order | extrapolated | error |\n|---|---|---|---|---|---|---|---|\n"
+                + "".join(f"| 2.00 | {q} | 1 | 1 | 1 | 2 | 1 | 1 |\n" for q in law))
+    x = 1 / 16
+    with h5py.File(os.path.join(runs, "diagnostics.h5"), "w") as f:
+        for k, v in {"fronttrack.domain": "[10.0, 10.0, 5.0]", "particle.capillary": 0.3,
+                     "flow.reynolds": 0.05, "fronttrack.kernel": "peskin4",
+                     "fronttrack.base_advection": "explicit"}.items():
+            f.attrs[k] = v
+        q = f.create_group("quasi_steady")
+        S = np.zeros((1, 3, 3))
+        S[0, 1, 1] = value("S22", x)
+        q["S_mem"], q["S_vrat"] = S, np.zeros((1, 3, 3))
+        for k in ("v_lat", "v_slip", "D", "v_lat_isolated", "v_slip_isolated"):
+            q[k] = [value(k, x)]
+        q["h"], q["converged"] = [2.0], [1]
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "validation", "ft", "grid_sequence.py"), "--merge",
+                        os.path.join(tmp, "runs"), out], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail.append(f"grid_sequence.py --merge: {r.stderr.strip()}")
+    else:
+        rows = json.load(open(os.path.join(out, "grid_sequence.json")))
+        md = open(os.path.join(out, "grid_sequence.md")).read()
+        for row in rows:
+            q = row["quantity"]
+            if (len(row["per_grid"]) != 4 or abs(row["value"] - law[q][0]) > 1e-9 * max(1, abs(law[q][0]))
+                    or row["error"] > 1e-9 or "two finest" not in row.get("error_estimate", "")):
+                fail.append(f"merge of a/16 into the committed sequence, {q}: {row}")
+        if md.count("## ε = 0.3") != 1 or "from the committed table" not in md:
+            fail.append("merge: the ε = 0.3 section was not replaced once")
+
 for f in fail:
     print("FAIL", f)
 print("acceptance:", "ok" if not fail else f"{len(fail)} failures")

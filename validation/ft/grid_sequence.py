@@ -160,21 +160,42 @@ def kernel_table(rundir, h, bem):
     return rows, md
 
 
-def sequence(rundir):
-    """Rows and the markdown table of one grid sequence (RUNDIR/n<N>, one ε, its held heights)."""
+def committed_grids(committed, eps, L, fresh):
+    """{N: {(h, quantity): (value, converged)}} of the committed rows at ε on the grids that RUNDIR
+    does not hold (N = L/Δ): a finer grid can be added to a committed sequence without its
+    coarser runs at hand (--merge)."""
+    out = {}
+    for r in committed or []:
+        if abs(float(r["eps"]) - eps) > 1e-9:
+            continue
+        for label, v in r["per_grid"].items():
+            n = round(L * float(label.split("/")[1]))
+            if n not in fresh:
+                out.setdefault(n, {})[(round(float(r["h"]), 2), r["quantity"])] = (
+                    v, bool(r.get("converged", {}).get(label, False)))
+    return out
+
+
+def sequence(rundir, committed=None):
+    """Rows and the markdown table of one grid sequence (RUNDIR/n<N>, one ε, its held heights).
+    committed (--merge): the committed rows, whose grids fill in those RUNDIR does not hold."""
     runs = sorted((int(p.name[1:]), p) for p in pathlib.Path(rundir).glob("n*")
                   if (p / "diagnostics.h5").exists())
     runs = [(n, p) for n, p in runs if has_rows(p / "diagnostics.h5")]  # finished runs only
-    if len(runs) < 3:
-        print(f"grid_sequence.py: {len(runs)} finished grids in {rundir}, need 3: left out",
+    if not runs:
+        return [], [], None
+    f_first = h5py.File(runs[0][1] / "diagnostics.h5")
+    L = float(attr(f_first, "fronttrack.domain")[0])
+    eps = float(attr(f_first, "particle.capillary"))
+    old = committed_grids(committed, eps, L, {n for n, _ in runs})
+    if len(runs) + len(old) < 3:
+        print(f"grid_sequence.py: {len(runs) + len(old)} grids for {rundir}, need 3: left out",
               file=sys.stderr)
         return [], [], None
     tables = [(n, h5py.File(p / "diagnostics.h5")["quasi_steady"], h5py.File(p / "diagnostics.h5"))
               for n, p in runs]
     paths = [p for _, p in runs]
     n0, q0, f0 = tables[0]
-    L = float(attr(f0, "fronttrack.domain")[0])
-    eps = float(attr(f0, "particle.capillary"))
     rows = []
     # The heights held on every grid (a grid may hold fewer: the finest, where a point that is
     # not steady would cost too much); row index of each height per grid.
@@ -182,7 +203,8 @@ def sequence(rundir):
         hs = q["h"][()]
         k = int(np.argmin(np.abs(hs - h)))
         return k if abs(float(hs[k]) - h) <= 1e-2 else None
-    common = [float(h) for h in q0["h"][()] if all(index(q, float(h)) is not None for _, q, _ in tables)]
+    common = [float(h) for h in q0["h"][()] if all(index(q, float(h)) is not None for _, q, _ in tables)
+              and all((round(float(h), 2), "S22") in vals for vals in old.values())]
     left = [float(h) for _, q, _ in tables for h in q["h"][()] if round(float(h), 2) not in
             {round(x, 2) for x in common}]
     if left:
@@ -190,18 +212,23 @@ def sequence(rundir):
               "every grid: left out", file=sys.stderr)
     for h in common:
         for name, get in QUANTITIES.items():
-            cells = [n for n, _, _ in tables]
-            # A row that is not steady enters with its series mean (held_value.py).
-            f = [held_value(path, held_row(q, index(q, h), name), name)[0]
-                 for path, (_, q, _) in zip(paths, tables)]
+            # A row that is not steady enters with its series mean (held_value.py); a committed
+            # grid with its committed value.
+            val = {n: (held_value(path, held_row(q, index(q, h), name), name)[0],
+                       bool(q["converged"][index(q, h)])) for path, (n, q, _) in zip(paths, tables)}
+            val.update({n: vals[(round(h, 2), name)] for n, vals in old.items()})
+            cells = sorted(val)
+            f = [val[n][0] for n in cells]
             d = [L / n for n in cells]  # Δ/a (a = 1)
-            conv = [bool(q["converged"][index(q, h)]) for _, q, _ in tables]
+            conv = [val[n][1] for n in cells]
             row = {"h": round(float(h), 4), "eps": eps, "quantity": name,
                    "per_grid": {f"a/{1 / x:.3g}": v for x, v in zip(d, f)},
                    "converged": dict(zip([f"a/{1 / x:.3g}" for x in d], conv))}
             row.update(estimate(f, d))
             rows.append(row)
-    grids = ", ".join(f"a/{n / L:.3g}" for n in [n for n, _, _ in tables])
+    all_cells = sorted({n for n, _, _ in tables} | set(old))
+    grids = ", ".join(f"a/{n / L:.3g}" for n in all_cells) + (
+        f" (a/{', a/'.join(f'{n / L:.3g}' for n in sorted(old))} from the committed table)" if old else "")
     held = ", ".join(f"{round(h, 2):g}" for h in common)
     md = ["", f"## ε = {eps:g}, h = {held}", "",
           f"NH capsule, λ = 1, ε = {eps}, 2562 nodes, Re = {attr(f0, 'flow.reynolds')}, box "
@@ -210,10 +237,10 @@ def sequence(rundir):
           f"`{attr(f0, 'fronttrack.base_advection') if 'fronttrack.base_advection' in f0.attrs else 'explicit'}` "
           f"(of the coarsest run); grids Δ = {grids}.",
           ORDER_TEXT + "; error: "
-          + ("difference of the two finest extrapolations." if len(tables) >= 4 else "GCI with Fs = 1.25."),
+          + ("difference of the two finest extrapolations." if len(all_cells) >= 4 else "GCI with Fs = 1.25."),
           "",
-          "| h | quantity | " + " | ".join(f"a/{n / L:.3g}" for n, _, _ in tables) + " | order | extrapolated | error |",
-          "|---|---|" + "---|" * len(tables) + "---|---|---|"]
+          "| h | quantity | " + " | ".join(f"a/{n / L:.3g}" for n in all_cells) + " | order | extrapolated | error |",
+          "|---|---|" + "---|" * len(all_cells) + "---|---|---|"]
     md += [table_line(r) for r in rows]
     return rows, md, float(q0["h"][0])
 
@@ -262,7 +289,14 @@ def merge(out, rows, md):
     heads = [l for l in md if l.startswith("## ")]
     body = "\n".join(md).split("\n## ")
     added = [("## " + b).split("\n") for b in body[1:]]
-    sections = [s for s in sections if s[0] not in heads]
+    def recomputed(sec):  # an ε section all of whose rows this call recomputed
+        if not sec[0].startswith("## ε = "):
+            return False
+        e = round(float(sec[0][len("## ε = "):].split(",")[0]), 3)
+        hs = {round(float(l.strip("|").split("|")[0]), 2) for l in sec
+              if l.startswith("| ") and not l.startswith("| h |")}
+        return bool(hs) and all((e, h) in new for h in hs)
+    sections = [s for s in sections if s[0] not in heads and not recomputed(s)]
     k = next((i for i, s in enumerate(sections) if s[0].startswith("## Kernels")), len(sections))
     sections[k:k] = [a + [""] for a in added]
     return merged, "\n".join(l for s in sections for l in s).rstrip("\n").split("\n")
@@ -278,8 +312,14 @@ def main(rundir, outdir, *bem_files):
         sorted(str(p) for p in pathlib.Path(rundir).glob("eps*") if p.is_dir())
     rows, md, h0 = [], ["# Front-tracking grid sequences at held heights", "",
                         "Regenerate: `validation/ft/grid_sequence.sh OUTDIR`."], None
+    committed = None
+    if do_merge:
+        try:
+            committed = json.loads((pathlib.Path(outdir) / "grid_sequence.json").read_text())
+        except (OSError, ValueError) as e:
+            sys.exit(f"grid_sequence.py --merge: no committed tables to merge into in {outdir} ({e})")
     for d in sets:
-        r, m, h = sequence(d)
+        r, m, h = sequence(d, committed)
         rows += r
         md += m
         h0 = h if h0 is None else h0
