@@ -47,6 +47,9 @@ import tomllib
 import h5py
 import numpy as np
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+from membrane_mesh import unwrap  # noqa: E402
+
 D96 = 10.0 / 96          # the 96-cell grid spacing of the 10a box: reference Δ for BEM and for the fixed cut
 LAM_CUT = 4.0 * D96      # fixed low-pass cut, wavelengths >= 0.417a are kept
 N_ARC = 4096             # uniform arc-length resampling of the section
@@ -117,36 +120,6 @@ def read_snapshot(run, t, box):
         if not np.array_equal(g0["tri"][...], g["tri"][...]):
             raise SystemExit(f"{run}: the triangulation changed between t' = 0 and t' = {near}")
     return near, x, x0, tri, stored
-
-
-def unwrap(x, box, tri):
-    """Undo the periodic wrap in x and z (FT) along the mesh's edges: from node 0, each node is
-    put at the periodic image nearest an already placed neighbour (edges are far shorter than
-    half the box, while the capsule itself may span more than half of it, as in L_z = 5a).
-    box None: unbounded (BEM), returned as is."""
-    x = np.array(x, float)
-    if box is None:
-        return x
-    n = len(x)
-    nbr = [[] for _ in range(n)]
-    for a, b, c in tri:
-        nbr[a] += (b, c)
-        nbr[b] += (c, a)
-        nbr[c] += (a, b)
-    placed = np.zeros(n, bool)
-    placed[0] = True
-    stack = [0]
-    while stack:
-        i = stack.pop()
-        for j in nbr[i]:
-            if not placed[j]:
-                for k in (0, 2):
-                    x[j, k] -= box[k] * np.round((x[j, k] - x[i, k]) / box[k])
-                placed[j] = True
-                stack.append(j)
-    if not placed.all():
-        raise SystemExit("membrane mesh is not connected: cannot unwrap it")
-    return x
 
 
 # ---------------------------------------------------------------- strain (neo-Hookean)
@@ -283,7 +256,10 @@ def analyse(label, run, times):
     Gs = 1.0 * float(case["flow"]["shear_rate"]) * float(p["radius"]) / float(p["capillary"])
     rows = []
     for t in times:
-        ts, x, x0, tri, stored = read_snapshot(run, t, box)
+        try:
+            ts, x, x0, tri, stored = read_snapshot(run, t, box)
+        except ValueError as e:  # a mesh that cannot be unwrapped
+            raise SystemExit(f"membrane_roughness.py: {label}: {e}")
         if abs(ts - t) > MAX_SNAPSHOT_GAP:   # e.g. the run stopped earlier: no row rather than a repeated one
             print(f"warning: {label}: no snapshot within {MAX_SNAPSHOT_GAP} of t' = {t:g} (nearest {ts:g}); skipped",
                   file=sys.stderr)

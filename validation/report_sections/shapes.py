@@ -6,6 +6,7 @@ import os
 
 import matplotlib.pyplot as plt
 
+from membrane_mesh import unwrap
 from report_sections.common import LABEL
 
 TIMES = (0.0, 1.0, 3.0, 10.0, 20.0, 50.0)  # the seed names t' = 1, 3 and 50 in its §4.1
@@ -28,21 +29,6 @@ def _section_of(x, tri, zc):
     return segs
 
 
-def _unwrap(x, box):
-    """Front tracking writes the membrane wrapped into the periodic box: bring every node to
-    the periodic image nearest the first node in x and z."""
-    if not box:
-        return x
-    out = []
-    x0 = x[0]
-    for p in x:
-        q = list(p)
-        for k, L in ((0, box[0]), (2, box[2])):
-            q[k] -= L * round((q[k] - x0[k]) / L)
-        out.append(q)
-    return out
-
-
 def extract(run_dir, box):
     """{t: {"xc", "yc", "segments"}} at TIMES from run_dir/snapshots.h5; {} without it."""
     path = os.path.join(run_dir, "snapshots.h5")
@@ -58,9 +44,9 @@ def extract(run_dir, box):
             if near is None or abs(near - t) > 0.26:
                 continue
             g = f[steps[near]]
-            x = _unwrap(np.asarray(g["x"]).tolist(), box)
             tri = np.asarray(g["tri"]).tolist()
-            xa = np.asarray(x)
+            xa = unwrap(np.asarray(g["x"]), box, tri)
+            x = xa.tolist()
             c = xa.mean(axis=0)
             out[f"{t:g}"] = {"t": near, "xc": float(c[0]), "yc": float(c[1]),
                              "segments": _section_of(x, tri, float(c[2]))}

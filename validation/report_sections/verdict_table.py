@@ -26,11 +26,10 @@ def verdicts(rep):
         for s in V.SOLVERS:
             tally[s][res[s]["verdict"]] = tally[s].get(res[s]["verdict"], 0) + 1
     # "holds" / "does not hold" are the verdicts of one claim; a count takes the plural
-    plural = {"holds": "hold", "does not hold": "do not hold"}
-    order = ["holds", "does not hold"]
+    plural = {V.HOLDS: "hold", V.FAILS: "do not hold"}
+    order = (V.HOLDS, V.FAILS, V.UNTESTABLE)
     summary = "; ".join(f"{'BEM' if s == 'bem' else 'FT'}: " + ", ".join(
-        f"{n} {plural.get(v, v) if n != 1 else v}"
-        for v, n in sorted(tally[s].items(), key=lambda t: (order + [t[0]]).index(t[0])))
+        f"{tally[s][v]} {plural.get(v, v) if tally[s][v] != 1 else v}" for v in order if v in tally[s])
         for s in V.SOLVERS)
     rep.add("p", f"{len(judged)} claims of Singh, Li & Sarkar (2014). {summary}. BEM: boundary "
                  "elements (Stokes flow, one wall, unbounded in x and z). FT: front tracking "
