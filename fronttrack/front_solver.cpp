@@ -98,13 +98,16 @@ void FrontSolver::step(double dt) {
   }
   {
     Stopwatch sw(tm.spread_interp);
-    for (Field* fc : {&f_.u, &f_.v, &f_.w}) std::fill(fc->data.begin(), fc->data.end(), 0.0);
-    if (interp_retracted_) {
+    // Only the planes the last spread wrote are nonzero (the buffer starts zero).
+    clear_planes(f_, f_planes_);
+    if (interp_retracted_ || retraction_ == 0.0) {  // one set of stencils serves both transfers
       stencils_.assign(g, at_transfer(Xh), kernel_);
       spread(stencils_, F, f_);
+      f_planes_ = touched_planes(stencils_);
     } else {
       spread_stencils_.assign(g, at_transfer(Xh), kernel_);
       spread(spread_stencils_, F, f_);
+      f_planes_ = touched_planes(spread_stencils_);
       stencils_.assign(g, Xh, kernel_);
     }
     interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions

@@ -66,6 +66,7 @@ class FrontSolver {
   Particle particle_;  // reference mesh, interface force, λ
   FlowSolver flow_;
   Velocity f_;  // body force buffer
+  PlaneRange f_planes_;  // the y planes of f_ the last spread wrote (the rest are zero)
   DeltaStencils stencils_;  // reused each step (no re-allocation)
   Kernel kernel_;           // fronttrack.kernel
   double retraction_ = 0;   // rΔ

@@ -17,8 +17,9 @@ void IndicatorFunction::compute(const SurfaceMesh& mesh, const Points& X, Field&
   stencils_.assign(g_, X, Kernel::Cosine4, WallMode::NeumannGradient);
   Points nA = node_area_vectors(mesh, X);  // serial, fixed order: deterministic
   for (Vec3& v : nA) v = -v;
-  for (Field* c : {&G_.u, &G_.v, &G_.w}) std::fill(c->data.begin(), c->data.end(), 0.0);
+  clear_planes(G_, G_planes_);  // the rest of G is zero from the start
   spread(stencils_, nA, G_);
+  G_planes_ = touched_planes(stencils_);
   divergence(G_, div_);
   poisson_.solve(0.0, -1.0, div_, I);  // ∇²I = ∇·G, zero mean
   const double shift = volume(X, mesh.tri) / (g_.Lx * g_.Ly * g_.Lz);

@@ -31,6 +31,7 @@ class IndicatorFunction {
   FftSolver poisson_;
   DeltaStencils stencils_;
   Velocity G_;
+  PlaneRange G_planes_;  // the planes of G_ the last spread wrote
   Field div_;
 };
 

@@ -151,6 +151,24 @@ decltype(auto) with_support(const DeltaStencils& s, F&& f) {
 // themselves (sign 0: v = 0) are dropped. The folded stencil still spans at most W = support
 // consecutive points. Returns Σ weight · w from beyond the top wall (the coefficient of g_top).
 double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
+  const int first = loc == Loc::YFace ? 1 : 0;  // the lowest plane that is not a ghost or a wall
+  if (st.i0 >= first && st.i0 + W - 1 <= ny - 1) {
+    // Nothing folds. The same stencil as the general path below, which keeps the nonzero weights
+    // (as +0 the zero ones) and places them with the same first index, so that the node falls in
+    // the same y bucket of the spreading order.
+    int lo = W, hi = -1;
+    for (int m = 0; m < W; ++m)
+      if (st.w[m] != 0.0) {
+        lo = std::min(lo, m);
+        hi = m;
+      }
+    if (hi < 0) return 0.0;
+    const int shift = std::min(lo, std::max(first - st.i0, hi - (W - 1)));
+    Stencil1D out{st.i0 + shift, {}};
+    for (int m = lo; m <= hi; ++m) out.w[m - shift] = st.w[m];
+    st = out;
+    return 0.0;
+  }
   std::array<double, kMaxSupport + 4> w{};  // points st.i0 − 2 .. st.i0 + W + 1 after folding
   const int base = st.i0 - 2;
   double top = 0.0;
@@ -247,6 +265,20 @@ void DeltaStencils::assign(const Grid& grid, const Points& X, Kernel k, WallMode
     for (int i = 0; i < n; ++i) order[o][st[y[o][i].i0]++] = i;  // st[b] ends at bucket b's end
     for (int b = g.ny; b > 0; --b) st[b] = st[b - 1];
     st[0] = 0;
+  }
+}
+
+PlaneRange touched_planes(const DeltaStencils& s) {
+  if (s.n == 0) return {};
+  return {std::min(s.jlo[0], s.jlo[1]), std::max(s.jhi[0], s.jhi[1])};
+}
+
+void clear_planes(Velocity& f, PlaneRange r) {
+  for (Field* c : {&f.u, &f.v, &f.w}) {
+    const int lo = std::max(r.lo, 0), hi = std::min(r.hi, c->planes - 1);
+    if (lo > hi) continue;
+    const std::size_t pl = c->g.plane();
+    std::fill(c->data.begin() + pl * lo, c->data.begin() + pl * (hi + 1), 0.0);
   }
 }
 

@@ -64,6 +64,14 @@ struct DeltaStencils {
               WallMode m = WallMode::Mirror);
 };
 
+// The y planes [lo, hi] that spreading with s can write (in any component); empty if hi < lo.
+struct PlaneRange {
+  int lo = 0, hi = -1;
+};
+PlaneRange touched_planes(const DeltaStencils& s);
+// Sets planes r.lo..r.hi of u, v and w to zero (those that exist in each component).
+void clear_planes(Velocity& f, PlaneRange r);
+
 // Velocity (vector on the faces: u on x-faces, v on y-faces, w on z-faces).
 void spread(const Grid& g, const Points& X, const Points& F, Velocity& f,
             Kernel k = Kernel::Cosine4);

@@ -330,6 +330,48 @@ TEST(Spread, IndependentOfThreadCount) {
   for (std::size_t n = 0; n < U1.size(); ++n) EXPECT_EQ(U1[n], U2[n]);
 }
 
+TEST(Spread, WritesOnlyTheTouchedPlanesAndClearPlanesZeroesThem) {
+  // The front solver zeroes only touched_planes of its force buffer before the next spread
+  // (front_solver.cpp). Every nonzero value of every component must lie in that range — u and
+  // w use the cell-centred y stencils, v the face ones — and clear_planes must leave nothing.
+  std::mt19937 rng(11);
+  for (Kernel k : kKernels) {
+    // Nodes in a band, so that the range is a strict part of the grid, one of them folded at
+    // the bottom wall.
+    Points X = random_nodes(kGrid, 60, rng);
+    for (auto& x : X) x.y() = 0.9 + 0.3 * (x.y() / kGrid.Ly);
+    X[0].y() = 0.3 * kGrid.dy();
+    const Points F = random_vectors(X.size(), rng);
+    const DeltaStencils st(kGrid, X, k);
+    Velocity f(kGrid);
+    spread(st, F, f);
+    const PlaneRange r = touched_planes(st);
+    ASSERT_LE(r.lo, r.hi);
+    int lo = 1 << 30, hi = -1;
+    for (int c = 0; c < 3; ++c) {
+      const Field& fc = component(f, c);
+      for (int j = 0; j < fc.planes; ++j)
+        for (std::size_t m = 0; m < kGrid.plane(); ++m)
+          if (fc.data[kGrid.plane() * j + m] != 0.0) {
+            lo = std::min(lo, j);
+            hi = std::max(hi, j);
+          }
+    }
+    EXPECT_GE(lo, r.lo);
+    EXPECT_LE(hi, r.hi);
+    EXPECT_LT(r.hi, kGrid.ny - 1);  // a strict part: clearing everything would not be tested
+    clear_planes(f, r);
+    for (int c = 0; c < 3; ++c)
+      for (double v : component(f, c).data) ASSERT_EQ(v, 0.0);
+  }
+  Velocity f(kGrid);
+  component(f, 1).data.back() = 1.0;  // plane ny of v: cleared only when in range
+  clear_planes(f, {0, kGrid.ny - 1});
+  EXPECT_EQ(component(f, 1).data.back(), 1.0);
+  clear_planes(f, {kGrid.ny, kGrid.ny});
+  EXPECT_EQ(component(f, 1).data.back(), 0.0);
+}
+
 TEST(Spread, RejectsNodesNearTheWall) {
   // Keep2Cells refuses nodes within 2 dy; Mirror (the default) only those within 0.25 dy.
   const Grid& g = kGrid;
