@@ -3,6 +3,12 @@
 measured change of V_slip and V_lat between boxes against the change the box correction
 predicts (common/theory/box_correction.hpp, from each run's measured stresslet).
 Criterion (fixed before the runs): |predicted - measured| <= 0.2 |measured|.
+A held row that ran to t_end without meeting the steadiness test (converged = 0 in /quasi_steady)
+enters as the acceptance table enters it (held_value.py): each quantity is its mean over the
+second half of the height's series, and the predicted share is the mean of the correction over
+the samples of that half (caps_box_correction on the series; the share is linear in S). Such a
+row's error is half the difference of the means over the two quarters of that window, and a
+measured change gets the root sum of squares of its two rows' errors.
 Usage: box_table.py OUTDIR RUN [RUN ...]   (RUN: a folder under OUTDIR with diagnostics.h5)"""
 import json
 import subprocess
@@ -11,6 +17,9 @@ from pathlib import Path
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import held_value  # noqa: E402
 
 TOL = 0.2
 # The capsule's own wall image as a point stresslet (4.17): V_x = −3S₁₂/(32πh²), V_y = −9S₂₂/(64πh²).
@@ -27,6 +36,44 @@ def parts(path):
     head = next(i for i, l in enumerate(text) if l.split()[:2] == ["h", "images_x"])
     keys = text[head].split()
     return [dict(zip(keys, map(float, l.split()))) for l in text[head + 1:] if l.strip()]
+
+
+def series_rows(hist):
+    """caps_box_correction's rows of a height's series (ten samples, k = (n − 1)m/10, m = 1..10)
+    with the time of each sample."""
+    rows = parts(hist)
+    t = h5py.File(hist, "r")["diagnostics/t"][()]
+    n = len(t)
+    for m, r in enumerate(rows, start=1):
+        r["t"] = float(t[(n - 1) * m // 10])
+    return rows
+
+
+def held_mean(row, hist):
+    """Replaces the last-sample values of an unsteady held row by its series means (module doc)."""
+    errs = {}
+    for q, key in (("v_slip", "v_slip"), ("v_lat", "v_lat"), ("D", "D"), ("S22", "S22")):
+        mean, rms, t0, t1 = held_value.series_mean(hist.parent.parent, row["h"], q)
+        with h5py.File(hist, "r") as f:
+            t = f["diagnostics/t"][()]
+            y = np.asarray(held_value.SERIES[q](f["diagnostics"]), dtype=float)
+        w = t >= t0
+        mid = 0.5 * (t0 + t1)
+        errs[key] = 0.5 * abs(y[w & (t < mid)].mean() - y[w & (t >= mid)].mean())
+        row[key] = mean
+        row[key + "_rms"] = rms
+    with h5py.File(hist, "r") as f:  # S₁₂ for the own-image column, over the same window
+        d = f["diagnostics"]
+        s12 = d["S_mem"][()][:, 0, 1] + d["S_vrat"][()][:, 0, 1]
+        row["S12"] = float(s12[d["t"][()] >= t0].mean())
+    shares = [r for r in series_rows(hist) if r["t"] >= t0]
+    for c in ("dV_slip", "dV_lat", "images_x", "top_mean", "top_modes", "images_y", "top_y"):
+        row[c] = float(np.mean([r[c] for r in shares]))
+    row["v_slip_iso"] = row["v_slip"] - row["dV_slip"]
+    row["v_lat_iso"] = row["v_lat"] - row["dV_lat"]
+    row["err"] = errs
+    row["value"] = f"mean t' {t0:g}-{t1:g}"
+    return row
 
 
 def load(outdir, name):
@@ -59,6 +106,10 @@ def load(outdir, name):
                          v_lat_iso=float(q["v_lat"]) - p["dV_lat"]))
         if "t" in q:
             rows[-1]["stopped_at_t"] = float(q["t"])
+        elif not rows[-1]["converged"]:  # held to t_end, not steady
+            hist = held_value.height_dir(Path(outdir) / name, rows[-1]["h"]) / "diagnostics.h5"
+            if hist.exists():
+                held_mean(rows[-1], hist)
     return rows
 
 
@@ -68,9 +119,11 @@ def compare(a, b):
     for v, c in (("v_slip", "dV_slip"), ("v_lat", "dV_lat")):
         meas, pred = a[v] - b[v], a[c] - b[c]
         own = OWN[v](a) - OWN[v](b)
+        err = float(np.hypot(a.get("err", {}).get(v, 0.0), b.get("err", {}).get(v, 0.0)))
         out[v] = dict(measured=meas, predicted=pred, ratio=pred / meas if meas else float("nan"),
                       passed=bool(abs(pred - meas) <= TOL * abs(meas)), own_image_change=own,
-                      ratio_with_own=(pred + own) / meas if meas else float("nan"))
+                      ratio_with_own=(pred + own) / meas if meas else float("nan"),
+                      measured_error=err)
     return out
 
 
@@ -81,8 +134,10 @@ def main():
     lines = ["# Box correction against larger boxes", "",
              "Held front-tracking points (validation/ft/box_check.sh); S = S_mem + S_vrat of each run; "
              "ΔV: the box's share predicted by common/theory/box_correction (images + top mean + top modes); "
-             "iso = V − ΔV. Criterion: |predicted − measured| ≤ 20 % of |measured|. conv = 0: not steady "
-             "(a run stopped before its table: its last sample).", "",
+             "iso = V − ΔV. Criterion: |predicted − measured| ≤ 20 % of |measured|. conv = 0: not steady; "
+             "a run stopped before its table enters with its last sample, a row held to t_end with its "
+             "series means over the second half (marked *; the correction averaged over the same "
+             "samples) and an error of half the difference of the two quarters' means.", "",
              "| box (a) | cells | Re | h | conv | V_slip | V_lat | D | S₁₂ | S₂₂ | images_x | top_mean | top_modes "
              "| ΔV_slip | ΔV_lat | V_slip iso | V_lat iso |", "|" + "---|" * 17]
     for n in names:
@@ -90,7 +145,7 @@ def main():
             lines.append("| {} | {} | {:g} | {:.3f} | {} | {:.5f} | {:.5f} | {:.4f} | {:.3f} | {:.3f} | {:.5f} | "
                          "{:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.5f} | {:.5f} |".format(
                              "×".join(f"{x:g}" for x in r["box"]), "×".join(map(str, r["cells"])), r["Re"],
-                             r["h"], r["converged"], r["v_slip"], r["v_lat"], r["D"], r["S12"], r["S22"],
+                             r["h"], str(r["converged"]) + ("*" if "err" in r else ""), r["v_slip"], r["v_lat"], r["D"], r["S12"], r["S22"],
                              r["images_x"], r["top_mean"], r["top_modes"], r["dV_slip"], r["dV_lat"],
                              r["v_slip_iso"], r["v_lat_iso"]))
     comps = []
@@ -104,15 +159,16 @@ def main():
     lines += ["", "Own-image change: the point-stresslet drift (4.17) of S_A minus that of S_B (the box changes "
               "the capsule's S, and with it its own wall-induced drift; not part of the correction, shown for the cause).", "",
               "| h | box A → box B | quantity | measured V_A − V_B | predicted ΔV_A − ΔV_B | predicted/measured "
-              "| within 20 % | own-image change | (predicted + own)/measured |",
-              "|---|---|---|---|---|---|---|---|---|"]
+              "| within 20 % | own-image change | (predicted + own)/measured | error of the measured change |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
     box_of = {n: "×".join(f"{x:g}" for x in runs[n][0]["box"]) for n in names}
     for c in comps:
         for v, label in (("v_slip", "V_slip"), ("v_lat", "V_lat")):
             d = c[v]
             lines.append(f"| {c['h']:.3f} | {box_of[c['a']]} → {box_of[c['b']]} | {label} | {d['measured']:+.5f} | "
                          f"{d['predicted']:+.5f} | {d['ratio']:.3f} | {'yes' if d['passed'] else 'no'} | "
-                         f"{d['own_image_change']:+.5f} | {d['ratio_with_own']:.3f} |")
+                         f"{d['own_image_change']:+.5f} | {d['ratio_with_own']:.3f} | "
+                         f"{'±%.5f' % d['measured_error'] if d['measured_error'] else '—'} |")
     Path(outdir, "box_check.md").write_text("\n".join(lines) + "\n")
     Path(outdir, "box_check.json").write_text(json.dumps(dict(runs=runs, comparisons=comps), indent=1))
     print("\n".join(lines))
