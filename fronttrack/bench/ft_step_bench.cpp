@@ -1,7 +1,7 @@
 // Time per front-tracking step at the paper's resolution (96 × 96 × 48 grid, 10242-node
 // neo-Hookean membrane at h0 = 1.2, ε = 0.6), split into its parts, against the bare FFT
 // skeleton measured in the same run: 2-D real forward and inverse FFTs of every y plane plus
-// one tridiagonal sweep per Fourier mode. The target is step / skeleton ≤ 12.
+// one tridiagonal sweep per Fourier mode. The target is step / skeleton ≤ 8 (README, Benchmarks).
 // BM_FrontTrackingStep/λ: the same step with viscosity ratio λ (λ = 1 takes the direct
 // constant-μ path, λ ≠ 1 the indicator function and the conjugate-gradient viscous solve).
 #include <benchmark/benchmark.h>
