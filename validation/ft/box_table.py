@@ -4,15 +4,17 @@ measured change of V_slip and V_lat between boxes against the change the box cor
 predicts (common/theory/box_correction.hpp, from each run's measured stresslet).
 Criterion (fixed before the runs): |predicted - measured| <= 0.2 |measured|.
 A held row that ran to t_end without meeting the steadiness test (converged = 0 in /quasi_steady)
-enters as the acceptance table enters it (held_value.py): each quantity is its mean over the
-second half of the height's series, and the predicted share is the mean of the correction over
-the samples of that half (caps_box_correction on the series; the share is linear in S). Such a
-row's error is half the difference of the means over the two quarters of that window, and a
-measured change gets the root sum of squares of its two rows' errors.
+enters with the means of held_value.py: each quantity is its mean over the second half of the
+height's series; its predicted share is the correction at the mean stresslet of that window (the
+share is linear in S, so this is the window's mean share; the acceptance table instead shifts the
+mean by the last sample's share). Such a row's error is half the difference of the means over the
+two quarters of that window, a rough one-realisation estimate that leaves out the share's own
+fluctuation; a measured change gets the root sum of squares of its two rows' errors.
 Usage: box_table.py OUTDIR RUN [RUN ...]   (RUN: a folder under OUTDIR with diagnostics.h5)"""
 import json
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import h5py
@@ -38,37 +40,49 @@ def parts(path):
     return [dict(zip(keys, map(float, l.split()))) for l in text[head + 1:] if l.strip()]
 
 
-def series_rows(hist):
-    """caps_box_correction's rows of a height's series (ten samples, k = (n − 1)m/10, m = 1..10)
-    with the time of each sample."""
-    rows = parts(hist)
-    t = h5py.File(hist, "r")["diagnostics/t"][()]
-    n = len(t)
-    for m, r in enumerate(rows, start=1):
-        r["t"] = float(t[(n - 1) * m // 10])
-    return rows
+def share_at(run_file, h, S):
+    """The correction's parts for a capsule of stresslet S held at h in the run's box: a one-row
+    /quasi_steady file with the run's attributes, through caps_box_correction (so that the share
+    of a fluctuating series is taken at its mean S, by linearity its mean share)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "mean.h5"
+        with h5py.File(run_file, "r") as src, h5py.File(path, "w") as f:
+            for k, v in src.attrs.items():
+                f.attrs[k] = v
+            d = f.create_group("diagnostics")
+            d["t"], d["S_mem"], d["S_vrat"] = [0.0], S[None], np.zeros((1, 3, 3))
+            q = f.create_group("quasi_steady")
+            for k in ("h", "v_lat", "v_slip", "D", "phi", "tank_treading_period", "converged"):
+                q[k] = [h if k == "h" else 0.0]
+            q["S_mem"], q["S_vrat"] = S[None], np.zeros((1, 3, 3))
+        return parts(path)[0]
 
 
-def held_mean(row, hist):
-    """Replaces the last-sample values of an unsteady held row by its series means (module doc)."""
-    errs = {}
-    for q, key in (("v_slip", "v_slip"), ("v_lat", "v_lat"), ("D", "D"), ("S22", "S22")):
-        mean, rms, t0, t1 = held_value.series_mean(hist.parent.parent, row["h"], q)
-        with h5py.File(hist, "r") as f:
-            t = f["diagnostics/t"][()]
-            y = np.asarray(held_value.SERIES[q](f["diagnostics"]), dtype=float)
-        w = t >= t0
-        mid = 0.5 * (t0 + t1)
-        errs[key] = 0.5 * abs(y[w & (t < mid)].mean() - y[w & (t >= mid)].mean())
-        row[key] = mean
-        row[key + "_rms"] = rms
-    with h5py.File(hist, "r") as f:  # S₁₂ for the own-image column, over the same window
+def held_mean(row, hist, run_file):
+    """Replaces the last-sample values of an unsteady held row by its series means (module doc);
+    the row is left as it is when the series is too short for a mean."""
+    got = {q: held_value.series_mean(hist.parent.parent, row["h"], q)
+           for q in ("v_slip", "v_lat", "D", "S22")}
+    if any(v is None for v in got.values()):
+        return row
+    t0, t1 = got["v_slip"][2], got["v_slip"][3]
+    with h5py.File(hist, "r") as f:
         d = f["diagnostics"]
-        s12 = d["S_mem"][()][:, 0, 1] + d["S_vrat"][()][:, 0, 1]
-        row["S12"] = float(s12[d["t"][()] >= t0].mean())
-    shares = [r for r in series_rows(hist) if r["t"] >= t0]
+        t = d["t"][()]
+        w = t >= t0
+        S = (d["S_mem"][()] + d["S_vrat"][()])[w].mean(axis=0)
+        series = {q: np.asarray(held_value.SERIES[q](d), dtype=float) for q in got}
+    half = t[w] < 0.5 * (t0 + t1)
+    errs = {}
+    for q, (mean, rms, _, _) in got.items():
+        y = series[q][w]
+        errs[q] = 0.5 * abs(y[half].mean() - y[~half].mean()) if half.any() and (~half).any() else float("nan")
+        row[q] = mean
+        row[q + "_rms"] = rms
+    row["S11"], row["S12"] = float(S[0, 0]), float(S[0, 1])
+    p = share_at(run_file, row["h"], S)
     for c in ("dV_slip", "dV_lat", "images_x", "top_mean", "top_modes", "images_y", "top_y"):
-        row[c] = float(np.mean([r[c] for r in shares]))
+        row[c] = float(p[c])
     row["v_slip_iso"] = row["v_slip"] - row["dV_slip"]
     row["v_lat_iso"] = row["v_lat"] - row["dV_lat"]
     row["err"] = errs
@@ -109,7 +123,7 @@ def load(outdir, name):
         elif not rows[-1]["converged"]:  # held to t_end, not steady
             hist = held_value.height_dir(Path(outdir) / name, rows[-1]["h"]) / "diagnostics.h5"
             if hist.exists():
-                held_mean(rows[-1], hist)
+                held_mean(rows[-1], hist, path)
     return rows
 
 
