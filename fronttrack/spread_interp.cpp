@@ -153,9 +153,9 @@ decltype(auto) with_support(const DeltaStencils& s, F&& f) {
 double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
   const int first = loc == Loc::YFace ? 1 : 0;  // the lowest plane that is not a ghost or a wall
   if (st.i0 >= first && st.i0 + W - 1 <= ny - 1) {
-    // Nothing folds. The same stencil as the general path below, which keeps the nonzero weights
-    // (as +0 the zero ones) and places them with the same first index, so that the node falls in
-    // the same y bucket of the spreading order.
+    // Nothing folds. The same stencil as the general path below: its weights from the first
+    // nonzero one to the last, placed with the same first index, so that the node falls in the
+    // same y bucket of the spreading order.
     int lo = W, hi = -1;
     for (int m = 0; m < W; ++m)
       if (st.w[m] != 0.0) {
