@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Whether rerun runs reproduce committed ones bit for bit: every dataset of every HDF5 file
+under OLD/ID equals the same dataset under NEW/ID (NaN equal to NaN; attributes such as run
+times and commits are not compared). Used to show that a solver change which should not change
+the numbers does not (validation/results/paper/README.md, stage 8).
+
+usage: compare_runs.py NEW_RUNS OLD_RUNS [ID ...]
+  NEW_RUNS, OLD_RUNS: folders of run folders (e.g. SCRATCH/paper/runs, validation/results/paper/runs);
+  ID: the runs to compare (default: every run folder of NEW_RUNS with a run.json).
+Prints one line per run and a summary; exit 0 if all are identical, 1 if any differs or is
+missing, 2 on bad arguments."""
+import os
+import sys
+
+import h5py
+import numpy as np
+
+
+def differences(new, old):
+    """The 'file:dataset' names under old that are missing from new or differ."""
+    bad = []
+    for dirpath, _, files in os.walk(old):
+        for fn in sorted(files):
+            if not fn.endswith(".h5"):
+                continue
+            rel = os.path.relpath(os.path.join(dirpath, fn), old)
+            if not os.path.exists(os.path.join(new, rel)):
+                bad.append(rel + " missing")
+                continue
+            with h5py.File(os.path.join(old, rel), "r") as a, h5py.File(os.path.join(new, rel), "r") as b:
+                names = []
+                a.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+                for n in names:
+                    if n not in b or not np.array_equal(a[n][()], b[n][()], equal_nan=True):
+                        bad.append(f"{rel}:{n}")
+    return bad
+
+
+def main(argv):
+    if len(argv) < 3 or not all(os.path.isdir(d) for d in argv[1:3]):
+        print(__doc__.split("\n\n")[1], file=sys.stderr)
+        return 2
+    new_root, old_root, ids = argv[1], argv[2], argv[3:]
+    if not ids:
+        ids = sorted(d for d in os.listdir(new_root) if os.path.exists(os.path.join(new_root, d, "run.json")))
+    same = 0
+    for rid in ids:
+        old = os.path.join(old_root, rid)
+        bad = differences(os.path.join(new_root, rid), old) if os.path.isdir(old) else ["no committed run"]
+        print(rid, "identical" if not bad else "DIFFERS: " + " ".join(bad[:5]))
+        same += not bad
+    print(f"{same} of {len(ids)} runs identical")
+    return 0 if same == len(ids) and ids else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
