@@ -36,6 +36,7 @@ void visit_state(S& s, D& next_sample, D& next_snapshot, F&& f) {
     f("w_prev", fl.u_prev.w.data);
   }
   f("X", s.X);
+  if (s.viscosity()) f("X_mu", s.viscosity_front());  // λ ≠ 1: the front of μⁿ (front_solver.hpp)
   f("t", s.t);
   f("steps", s.steps);
   f("dt_prev", fl.dt_prev);
@@ -156,6 +157,7 @@ bool read_checkpoint(const fs::path& file, FrontSolver& s, double& next_sample,
   if (checksum(s, next_sample, next_snapshot) != *stored)
     throw CaseError(file.string() + ": checksum mismatch, the file is damaged; delete it to "
                     "start from t = 0");
+  s.restore_viscosity();  // λ ≠ 1: μⁿ from the stored X̃ⁿ
   return true;
 }
 

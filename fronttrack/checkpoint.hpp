@@ -1,6 +1,7 @@
 #pragma once
 // Checkpoints of a front-tracking run (OUT/checkpoint.h5): the full state that the next step
-// reads — velocity, pressure, the Adams–Bashforth history, front positions, time and step — so
+// reads — velocity, pressure, the Adams–Bashforth history, front positions (λ ≠ 1: also the
+// predicted front of the viscosity, front_solver.hpp), time and step — so
 // that a resumed run reproduces an uninterrupted one exactly. Written to a temporary file and
 // renamed, so a crash while writing keeps the previous checkpoint. The root attribute
 // "checksum" (64-bit FNV-1a of every state entry) is checked on reading, which opens the file

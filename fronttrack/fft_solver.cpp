@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "fftw_memory.hpp"
+
 namespace caps::ft {
 
 std::mutex& planner_mutex() {
@@ -33,34 +35,6 @@ void check_field(const Field& f, const Grid& g, Loc loc, const char* what) {
     throw std::invalid_argument(std::string("fft_solver: ") + what +
                                 " has the wrong grid or plane count");
 }
-
-// fftw_malloc'd array, so the plans made on it use the SIMD codelets.
-template <class T>
-struct FftwArray {
-  T* p = nullptr;
-  explicit FftwArray(std::size_t n = 0) {
-    if (n) {
-      p = static_cast<T*>(fftw_malloc(sizeof(T) * n));
-      if (!p) throw std::bad_alloc();
-    }
-  }
-  ~FftwArray() { fftw_free(p); }
-  FftwArray(const FftwArray&) = delete;
-  FftwArray& operator=(const FftwArray&) = delete;
-};
-
-struct Plan {
-  fftw_plan p = nullptr;
-  Plan() = default;
-  Plan(const Plan&) = delete;
-  Plan& operator=(const Plan&) = delete;
-  ~Plan() {
-    if (p) {
-      std::lock_guard lock(planner_mutex());
-      fftw_destroy_plan(p);
-    }
-  }
-};
 
 }  // namespace
 
@@ -204,7 +178,7 @@ struct FftSolver::Impl {
   FftwArray<fftw_complex> xmid[2], xnext[2];
   FftwArray<double> scratch;  // one real plane, for planning
   int real_align = 0;
-  Plan r2c, c2r, r2c_u, c2r_u;  // aligned plans; unaligned ones made when first needed
+  OwnedPlan r2c, c2r, r2c_u, c2r_u;  // aligned plans; unaligned ones made when first needed
   std::vector<double> lam;      // x–z eigenvalue of every mode
   // The (0,0) mode, solved on its own: it alone sees the wall values and the mean projection.
   std::vector<double> raw00, sol00[2];  // its rhs and solution, re/im per plane
@@ -236,7 +210,7 @@ struct FftSolver::Impl {
         raw00(2 * std::max(n, 1)),
         sol00{std::vector<double>(2 * std::max(n, 1)), std::vector<double>(2 * std::max(n, 1))} {}
 
-  void make_unaligned(Plan& pr, Plan& pc) const {
+  void make_unaligned(OwnedPlan& pr, OwnedPlan& pc) const {
     std::lock_guard lock(planner_mutex());
     // The aligned plans exist already; planning on the internal arrays is harmless.
     if (!pr.p)

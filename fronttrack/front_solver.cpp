@@ -53,7 +53,8 @@ FrontSolver::FrontSolver(const Case& c)
     I_ = std::make_unique<Field>(g, g.ny);
     mu_n_ = std::make_unique<Viscosity>(g);
     mu_np1_ = std::make_unique<Viscosity>(g);
-    update_viscosity(X, *mu_np1_);
+    X_mu_ = X;
+    restore_viscosity();
     const double lambda = particle_.viscosity_ratio();
     const bool semi = std::max(lambda, 1.0 / lambda) <= kSemiImplicitMaxContrast;
     // check_geometry refuses the implicit base-flow advection with the conjugate-gradient scheme.
@@ -66,6 +67,12 @@ void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
   Stopwatch sw(flow_.timers.indicator);
   indicator_->compute(particle_.mesh(), Xs, *I_);
   mu.set_from_indicator(*I_, flow_.properties().mu, particle_.viscosity_ratio());
+}
+
+void FrontSolver::restore_viscosity() {
+  if (!mu_np1_) return;
+  update_viscosity(X_mu_, *mu_np1_);
+  X_after_ = X;
 }
 
 Points FrontSolver::transfer_points(const Points& Xs) const {
@@ -113,10 +120,13 @@ void FrontSolver::step(double dt) {
     interpolate(stencils_, flow_.u, Uh, U);  // uⁿ at the midpoint positions
   }
   if (mu_n_) {
-    update_viscosity(X, *mu_n_);
-    Points Xp(X.size());  // predicted Xⁿ⁺¹
-    for (std::size_t n = 0; n < X.size(); ++n) Xp[n] = X[n] + dt * U0[n];
-    update_viscosity(Xp, *mu_np1_);
+    if (X == X_after_) {
+      std::swap(*mu_n_, *mu_np1_);  // μⁿ = the last step's μⁿ⁺¹ (header)
+    } else {
+      update_viscosity(X, *mu_n_);
+    }
+    for (std::size_t n = 0; n < X.size(); ++n) X_mu_[n] = X[n] + dt * U0[n];  // X̃ⁿ⁺¹
+    update_viscosity(X_mu_, *mu_np1_);
   }
   flow_.step(dt, f_);
   {
@@ -136,6 +146,7 @@ void FrontSolver::step(double dt) {
     X[n] += dt * Uh[n];
     X[n].y() -= dt * vy_hold;
   }
+  if (mu_n_) X_after_ = X;
   ++tm.steps;
   t += dt;
   ++steps;

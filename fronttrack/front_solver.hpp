@@ -5,9 +5,13 @@
 //   uⁿ⁺¹ = NavierStokes(uⁿ, f)                   (flow_solver.hpp)
 //   Xⁿ⁺¹ = Xⁿ + Δt · ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½})  (drops: plus the tangential mesh relaxation)
 // Second order in time for the front and the fluid.
-// λ ≠ 1: the indicator functions (indicator.hpp) of Xⁿ and of the predicted front
-// Xⁿ + Δt I[uⁿ](Xⁿ) give μⁿ and μⁿ⁺¹ = μ_m[1 + (λ − 1)I] for the two halves of the
-// variable-viscosity Crank–Nicolson step (flow_solver.hpp).
+// λ ≠ 1: the indicator function (indicator.hpp) of the predicted front X̃ⁿ⁺¹ = Xⁿ + Δt I[uⁿ](Xⁿ)
+// gives μⁿ⁺¹ = μ_m[1 + (λ − 1)I] for the second half of the variable-viscosity Crank–Nicolson
+// step (flow_solver.hpp); μⁿ of the first half is the previous step's μⁿ⁺¹, so each time level
+// has one viscosity and a step computes one indicator, not two. It is that of X̃ⁿ, which differs
+// from Xⁿ by Δt (½(I[uⁿ⁻¹] + I[uⁿ])(X^{n−½}) − I[uⁿ⁻¹](Xⁿ⁻¹)) = O(Δt²): inside the step's
+// second order. Where X was set from outside since the last step (the first step, a test), μⁿ
+// is computed from X; a checkpoint stores X̃ⁿ so that a resumed run is the uninterrupted one.
 #include <memory>
 
 #include "flow_solver.hpp"
@@ -57,6 +61,11 @@ class FrontSolver {
   // λ ≠ 1: the indicator and viscosity of the last step (nullptr for λ = 1).
   const Field* indicator() const { return I_.get(); }
   const Viscosity* viscosity() const { return mu_np1_.get(); }
+  // λ ≠ 1: X̃ⁿ, the front whose indicator gave the viscosity(); the checkpoint's state. After
+  // assigning it and X (read_checkpoint), restore_viscosity() recomputes the viscosity from it.
+  Points& viscosity_front() { return X_mu_; }
+  const Points& viscosity_front() const { return X_mu_; }
+  void restore_viscosity();
   Points X;      // current node positions
   double t = 0;  // current time
   long steps = 0;
@@ -77,6 +86,8 @@ class FrontSolver {
   std::unique_ptr<IndicatorFunction> indicator_;
   std::unique_ptr<Field> I_;
   std::unique_ptr<Viscosity> mu_n_, mu_np1_;
+  Points X_mu_;     // the front of mu_np1_ (X̃ⁿ⁺¹ of the last step)
+  Points X_after_;  // X as the last step left it: while X equals it, mu_np1_ is the next μⁿ
   bool hold_height_ = false;
   void update_viscosity(const Points& X, Viscosity& mu);
 };

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fft_solver.hpp"
+#include "fftw_memory.hpp"
 #include "operators.hpp"
 #include "shear_sweep.hpp"
 #include "walls.hpp"
@@ -35,32 +36,6 @@ void check_shear_field(const Field& f, const Grid& g, Loc loc, const char* what)
 double plane_y(const Grid& g, Loc loc, int j) {
   return (loc == Loc::YFace ? j : j + 0.5) * g.dy();
 }
-
-// fftw_malloc'd array (the spectral planes and their padding stay SIMD-aligned).
-template <class T>
-struct FftwArray {
-  T* p = nullptr;
-  explicit FftwArray(std::size_t n)
-      : p(static_cast<T*>(fftw_malloc(sizeof(T) * std::max<std::size_t>(n, 1)))) {
-    if (!p) throw std::bad_alloc();
-  }
-  ~FftwArray() { fftw_free(p); }
-  FftwArray(const FftwArray&) = delete;
-  FftwArray& operator=(const FftwArray&) = delete;
-};
-
-struct OwnedPlan {
-  fftw_plan p = nullptr;
-  OwnedPlan() = default;
-  OwnedPlan(const OwnedPlan&) = delete;
-  OwnedPlan& operator=(const OwnedPlan&) = delete;
-  ~OwnedPlan() {
-    if (p) {
-      std::lock_guard lock(planner_mutex());
-      fftw_destroy_plan(p);
-    }
-  }
-};
 
 }  // namespace
 

@@ -143,6 +143,17 @@ decltype(auto) with_support(const DeltaStencils& s, F&& f) {
   }
 }
 
+// The stencil of the weights w[lo − base .. hi − base] (planes lo..hi, the first and last nonzero
+// ones) with the first index i0 = min(lo, max(first, hi − W + 1)): a W-point window that ends at
+// hi unless that would reach below the lowest plane `first`. The first index fixes the node's
+// y bucket, and so the spreading order.
+Stencil1D placed(const double* w, int base, int lo, int hi, int first, int W) {
+  const int i0 = std::min(lo, std::max(first, hi - (W - 1)));
+  Stencil1D out{i0, {}};
+  for (int j = lo; j <= hi; ++j) out.w[j - i0] = w[j - base];
+  return out;
+}
+
 // Folds a y stencil at the walls by the ghost rule of walls.hpp, seen from the other side: a
 // weight w on a ghost point φ_ghost = sign · φ_mirror + weight · g becomes sign · w on the mirror
 // point, and weight · w · g is a constant (nonzero only for a cell-centred Dirichlet field:
@@ -163,10 +174,7 @@ double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
         hi = m;
       }
     if (hi < 0) return 0.0;
-    const int shift = std::min(lo, std::max(first - st.i0, hi - (W - 1)));
-    Stencil1D out{st.i0 + shift, {}};
-    for (int m = lo; m <= hi; ++m) out.w[m - shift] = st.w[m];
-    st = out;
+    st = placed(st.w.data(), st.i0, st.i0 + lo, st.i0 + hi, first, W);
     return 0.0;
   }
   std::array<double, kMaxSupport + 4> w{};  // points st.i0 − 2 .. st.i0 + W + 1 after folding
@@ -184,10 +192,7 @@ double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
     hi = std::max(hi, j);
   }
   if (lo > hi) return top;  // every weight fell on a wall face
-  const int i0 = std::min(lo, std::max(loc == Loc::YFace ? 1 : 0, hi - (W - 1)));
-  Stencil1D out{i0, {}};
-  for (int j = lo; j <= hi; ++j) out.w[j - i0] = w[j - base];
-  st = out;
+  st = placed(w.data(), base, lo, hi, first, W);
   return top;
 }
 
