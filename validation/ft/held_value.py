@@ -3,10 +3,11 @@
 A held row that met the steadiness test is used as it is. A row that did not is the last sample
 of a quantity that still fluctuates about a stationary mean (measured: the 2562-node BEM at
 ε = 0.1 has V_lat fluctuating by ±2 % rms, the same with a fixed Heun step of 0.001 as with the
-adaptive step at two tolerances, so it is no time error; FT at ε = 0.6 likewise). Its last
-sample is then a random phase of that fluctuation, so the value used is the mean over the second
-half of the height's series (t ≥ t_last/2, past the approach from the start shape), and the rms
-about it is kept as the fluctuation. The isolated FT velocities are shifted by the row's own
+adaptive step at two tolerances, so it is no time error). Its last sample is then a random phase
+of that fluctuation, so the value used is the mean over the second half of the height's series
+(t ≥ t_last/2, past the approach from the start shape), and the rms about it is kept as the
+fluctuation. That assumes a stationary series: the FT at ε = 0.6, h/a = 1.5 (a/6.4) is not one,
+it drifts over t′ = 20–160 (V_lat +9 %; validation/README.md; check with series_windows.py). The isolated FT velocities are shifted by the row's own
 box correction (raw − isolated), which depends on the slowly varying stresslet only.
 """
 import pathlib
