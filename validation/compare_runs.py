@@ -19,23 +19,32 @@ import h5py
 import numpy as np
 
 
-def differences(new, old):
-    """The 'file:dataset' names under old that are missing from new or differ."""
-    bad = []
+def h5_files(new, old):
+    """(rel, old file, new file or None if missing) for every HDF5 file under old, opened."""
     for dirpath, _, files in os.walk(old):
         for fn in sorted(files):
             if not fn.endswith(".h5"):
                 continue
             rel = os.path.relpath(os.path.join(dirpath, fn), old)
             if not os.path.exists(os.path.join(new, rel)):
-                bad.append(rel + " missing")
+                yield rel, None, None
                 continue
             with h5py.File(os.path.join(old, rel), "r") as a, h5py.File(os.path.join(new, rel), "r") as b:
-                names = []
-                a.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
-                for n in names:
-                    if n not in b or not np.array_equal(a[n][()], b[n][()], equal_nan=True):
-                        bad.append(f"{rel}:{n}")
+                yield rel, a, b
+
+
+def differences(new, old):
+    """The 'file:dataset' names under old that are missing from new or differ."""
+    bad = []
+    for rel, a, b in h5_files(new, old):
+        if b is None:
+            bad.append(rel + " missing")
+            continue
+        names = []
+        a.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+        for n in names:
+            if n not in b or not np.array_equal(a[n][()], b[n][()], equal_nan=True):
+                bad.append(f"{rel}:{n}")
     return bad
 
 
@@ -43,25 +52,20 @@ def held_changes(new, old):
     """{column: max |new − old| / max |old|} over the quasi_steady tables of the run's HDF5 files
     (a column whose shape changed counts as inf)."""
     out = {}
-    for dirpath, _, files in os.walk(old):
-        for fn in sorted(files):
-            rel = os.path.relpath(os.path.join(dirpath, fn), old)
-            if not fn.endswith(".h5") or not os.path.exists(os.path.join(new, rel)):
-                continue
-            with h5py.File(os.path.join(old, rel), "r") as a, h5py.File(os.path.join(new, rel), "r") as b:
-                if "quasi_steady" not in a or "quasi_steady" not in b:
-                    continue
-                for c, d in a["quasi_steady"].items():
-                    x = np.asarray(d[()], dtype=float)
-                    y = np.asarray(b["quasi_steady"][c][()], dtype=float) if c in b["quasi_steady"] else None
-                    if y is None or y.shape != x.shape or not np.array_equal(np.isnan(x), np.isnan(y)):
-                        r = float("inf")  # NaN (e.g. no tank-treading period) must stay NaN
-                    else:
-                        ok = ~np.isnan(x)
-                        scale = np.abs(x[ok]).max() if ok.any() else 0.0
-                        diff = np.abs(y[ok] - x[ok]).max() if ok.any() else 0.0
-                        r = 0.0 if diff == 0 else (diff / scale if scale > 0 else float("inf"))
-                    out[c] = max(out.get(c, 0.0), r)
+    for _, a, b in h5_files(new, old):
+        if b is None or "quasi_steady" not in a or "quasi_steady" not in b:
+            continue
+        for c, d in a["quasi_steady"].items():
+            x = np.asarray(d[()], dtype=float)
+            y = np.asarray(b["quasi_steady"][c][()], dtype=float) if c in b["quasi_steady"] else None
+            if y is None or y.shape != x.shape or not np.array_equal(np.isnan(x), np.isnan(y)):
+                r = float("inf")  # NaN (e.g. no tank-treading period) must stay NaN
+            else:
+                ok = ~np.isnan(x)
+                scale = np.abs(x[ok]).max() if ok.any() else 0.0
+                diff = np.abs(y[ok] - x[ok]).max() if ok.any() else 0.0
+                r = 0.0 if diff == 0 else (diff / scale if scale > 0 else float("inf"))
+            out[c] = max(out.get(c, 0.0), r)
     return out
 
 
