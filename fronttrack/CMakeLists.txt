@@ -22,3 +22,8 @@ if(benchmark_FOUND AND TARGET caps_fronttrack)
   add_executable(bench_ft_step bench/ft_step_bench.cpp)
   target_link_libraries(bench_ft_step PRIVATE caps_fronttrack benchmark::benchmark)
 endif()
+if(TARGET caps_fronttrack)
+  # Regenerates fftw_wisdom.inc (plane_fft.hpp); not part of a run.
+  add_executable(ft_fftw_wisdom tools/fftw_wisdom_main.cpp)
+  target_link_libraries(ft_fftw_wisdom PRIVATE caps_fronttrack)
+endif()

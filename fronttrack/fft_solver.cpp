@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fftw_memory.hpp"
+#include "plane_fft.hpp"
 
 namespace caps::ft {
 
@@ -171,14 +172,11 @@ struct FftSolver::Impl {
   int nxh = 0;
   std::size_t nm = 0;  // Fourier modes per plane
   std::size_t ps = 0;  // padded plane stride of the spectral buffer, in complex numbers
-  unsigned flags = 0;
   FftwArray<fftw_complex> spec;  // n planes
   // Per half (lower, upper): x_k, and x_{k∓1}, kept out of place so that neither half
   // overwrites a plane the other half still reads.
   FftwArray<fftw_complex> xmid[2], xnext[2];
-  FftwArray<double> scratch;  // one real plane, for planning
-  int real_align = 0;
-  OwnedPlan r2c, c2r, r2c_u, c2r_u;  // aligned plans; unaligned ones made when first needed
+  PlaneFft fft;
   std::vector<double> lam;      // x–z eigenvalue of every mode
   // The (0,0) mode, solved on its own: it alone sees the wall values and the mean projection.
   std::vector<double> raw00, sol00[2];  // its rhs and solution, re/im per plane
@@ -202,23 +200,12 @@ struct FftSolver::Impl {
         nxh(grid.nx / 2 + 1),
         nm(static_cast<std::size_t>(grid.nz) * nxh),
         ps((nm + 3) / 4 * 4),  // 64-byte plane stride
-        flags(planning == Planning::Measure ? FFTW_MEASURE : FFTW_ESTIMATE),
         spec(ps * std::max(n, 1)),
         xmid{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
         xnext{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
-        scratch(grid.plane()),
+        fft(grid.nx, grid.nz, planning == Planning::Measure ? FFTW_MEASURE : FFTW_ESTIMATE),
         raw00(2 * std::max(n, 1)),
         sol00{std::vector<double>(2 * std::max(n, 1)), std::vector<double>(2 * std::max(n, 1))} {}
-
-  void make_unaligned(OwnedPlan& pr, OwnedPlan& pc) const {
-    std::lock_guard lock(planner_mutex());
-    // The aligned plans exist already; planning on the internal arrays is harmless.
-    if (!pr.p)
-      pr.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, scratch.p, spec.p, flags | FFTW_UNALIGNED);
-    if (!pc.p)
-      pc.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, spec.p, scratch.p, flags | FFTW_UNALIGNED);
-    if (!pr.p || !pc.p) throw std::runtime_error("fft_solver: FFTW planning failed");
-  }
 
   const Factor& factor(double a, double b);
   void solve_mode00(const Factor& f, double wall_bottom, double wall_top,
@@ -349,13 +336,6 @@ const Grid& checked(const Grid& g, Loc loc, Bc bc) {
 FftSolver::FftSolver(const Grid& g, Loc loc, Bc bc, Planning planning)
     : impl_(std::make_unique<Impl>(checked(g, loc, bc), loc, bc, planning)) {
   Impl& s = *impl_;
-  s.real_align = fftw_alignment_of(s.scratch.p);
-  {
-    std::lock_guard lock(planner_mutex());
-    s.r2c.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, s.scratch.p, s.spec.p, s.flags);
-    s.c2r.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, s.spec.p, s.scratch.p, s.flags);
-  }
-  if (!s.r2c.p || !s.c2r.p) throw std::runtime_error("FftSolver: FFTW planning failed");
   s.lam.resize(s.nm);
   const double cx = 4.0 / (g.dx() * g.dx()), cz = 4.0 / (g.dz() * g.dz());
   for (int kz = 0; kz < g.nz; ++kz)
@@ -399,19 +379,8 @@ void FftSolver::solve(double a, double b, const Field& f, Field& phi, double g_b
   }
   const Impl::Factor& fac = s.factor(a, b);
 
-  // FFTW's new-array execute needs the arrays aligned like the planning arrays; a std::vector
-  // usually is, but fall back to FFTW_UNALIGNED plans rather than assume it.
   const double* F = f.data.data();
   double* P = phi.data.data();
-  bool in_ok = true, out_ok = true;
-  for (int p = 0; p < s.n; ++p) {
-    const std::size_t off = static_cast<std::size_t>(s.j0 + p) * pl;
-    in_ok = in_ok && fftw_alignment_of(const_cast<double*>(F + off)) == s.real_align;
-    out_ok = out_ok && fftw_alignment_of(P + off) == s.real_align;
-  }
-  if (!in_ok || !out_ok) s.make_unaligned(s.r2c_u, s.c2r_u);
-  const fftw_plan pr = in_ok ? s.r2c.p : s.r2c_u.p;
-  const fftw_plan pc = out_ok ? s.c2r.p : s.c2r_u.p;
 
   const int n = s.n, k = s.k;
   const std::size_t nm = s.nm;
@@ -426,8 +395,7 @@ void FftSolver::solve(double a, double b, const Field& f, Field& phi, double g_b
   auto mid = [&](int h) { return reinterpret_cast<double*>(s.xmid[h].p); };
   auto next = [&](int h) { return reinterpret_cast<double*>(s.xnext[h].p); };
   auto forward = [&](int j) {
-    fftw_execute_dft_r2c(pr, const_cast<double*>(F + static_cast<std::size_t>(s.j0 + j) * pl),
-                         s.spec.p + j * s.ps);
+    s.fft.forward(F + static_cast<std::size_t>(s.j0 + j) * pl, s.spec.p + j * s.ps);
     s.raw00[2 * j] = X(j)[0];
     s.raw00[2 * j + 1] = X(j)[1];
   };
@@ -435,8 +403,7 @@ void FftSolver::solve(double a, double b, const Field& f, Field& phi, double g_b
   auto inverse = [&](int j, double* src, const std::vector<double>& sol) {
     src[0] = sol[2 * j];
     src[1] = sol[2 * j + 1];
-    fftw_execute_dft_c2r(pc, reinterpret_cast<fftw_complex*>(src),
-                         P + static_cast<std::size_t>(s.j0 + j) * pl);
+    s.fft.inverse(reinterpret_cast<fftw_complex*>(src), P + static_cast<std::size_t>(s.j0 + j) * pl);
   };
   auto eliminate_lower = [&](int j, std::size_t m0, std::size_t m1) {
     if (j == 0)

@@ -37,11 +37,12 @@
 
 namespace caps::ft {
 
-// FFTW planner effort. Measure times candidate plans at construction (~0.4 s at 96 × 96 × 48,
-// once per process: FFTW keeps the result as wisdom); there the solve took 1.5 ms against
-// 2.2 ms with Estimate's heuristic plan (one core). The timed choice can differ between processes, so two runs (e.g.
-// an uninterrupted run and a restarted one) may differ at round-off level; Estimate plans are
-// chosen without timing, the same in every process unless Measure wisdom already exists in it.
+// FFTW planner effort of the plane transforms (plane_fft.hpp: 1-D row and column plans).
+// Measure times candidate plans at construction (once per process: FFTW keeps the result as
+// wisdom); the timed choice can differ between processes, so two runs (e.g. an uninterrupted run
+// and a restarted one) may differ at round-off level. Estimate plans are chosen without timing,
+// the same in every process unless Measure wisdom already exists in it; the solvers of a run use
+// Estimate.
 enum class Planning { Estimate, Measure };
 
 // out = (a − b ∇²_h) phi with the boundary conditions of (loc, bc) and the given wall values

@@ -16,6 +16,7 @@
 
 #include "fft_solver.hpp"
 #include "fftw_memory.hpp"
+#include "plane_fft.hpp"
 #include "operators.hpp"
 #include "shear_sweep.hpp"
 #include "walls.hpp"
@@ -66,11 +67,7 @@ struct ShearHelmholtz::Impl {
   // Per half (lower, upper): x_k, and x_{k∓1}, kept out of place so that neither half
   // overwrites a plane the other half still reads.
   FftwArray<fftw_complex> xmid[2], xnext[2];
-  FftwArray<double> scratch;  // one real plane, for planning
-  // FFTW_UNALIGNED plans: the field planes are std::vector storage. Aligned plans with an
-  // unaligned fallback (as in fft_solver.cpp) were timed against these and gave no measurable
-  // gain here (bench_fft_solver, BM_ShearHelmholtzSolve).
-  OwnedPlan r2c, c2r;
+  PlaneFft fft;  // ESTIMATE plans (deterministic; plane_fft.hpp)
   std::vector<double> lam, sx;  // per mode: x–z eigenvalue of ∇²_h, sin(2π kx/nx)/Δx
   std::vector<double> U;        // per unknown plane: U(y)
 
@@ -94,7 +91,7 @@ struct ShearHelmholtz::Impl {
         spec(ps * std::max(n, 1)),
         xmid{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
         xnext{FftwArray<fftw_complex>(ps), FftwArray<fftw_complex>(ps)},
-        scratch(grid.plane()) {}
+        fft(grid.nx, grid.nz, FFTW_ESTIMATE) {}
 
   const Factor& factor(double a, double b, double c);
 };
@@ -166,13 +163,6 @@ ShearHelmholtz::ShearHelmholtz(const Grid& g, Loc loc, double U_top) {
     throw std::invalid_argument("ShearHelmholtz: bad grid");
   impl_ = std::make_unique<Impl>(g, loc, U_top);
   Impl& s = *impl_;
-  {
-    std::lock_guard lock(planner_mutex());
-    const unsigned flags = FFTW_ESTIMATE | FFTW_UNALIGNED;
-    s.r2c.p = fftw_plan_dft_r2c_2d(g.nz, g.nx, s.scratch.p, s.spec.p, flags);
-    s.c2r.p = fftw_plan_dft_c2r_2d(g.nz, g.nx, s.spec.p, s.scratch.p, flags);
-  }
-  if (!s.r2c.p || !s.c2r.p) throw std::runtime_error("ShearHelmholtz: FFTW planning failed");
   s.lam.resize(s.nm);
   s.sx.resize(s.nm);
   const double cx = 4.0 / (g.dx() * g.dx()), cz = 4.0 / (g.dz() * g.dz());
@@ -211,21 +201,18 @@ void ShearHelmholtz::solve(double a, double b, double c, const Field& f, Field& 
 
   const double* F = f.data.data();
   double* P = phi.data.data();
-  const fftw_plan pr = s.r2c.p, pc = s.c2r.p;
 
   auto X = [&](int j) { return reinterpret_cast<double*>(s.spec.p + j * s.ps); };
   auto IP = [&](int j) { return fac.ip.data() + 2 * static_cast<std::size_t>(j) * nm; };
   auto mid = [&](int h) { return reinterpret_cast<double*>(s.xmid[h].p); };
   auto next = [&](int h) { return reinterpret_cast<double*>(s.xnext[h].p); };
   auto forward = [&](int j) {
-    fftw_execute_dft_r2c(pr, const_cast<double*>(F + static_cast<std::size_t>(s.j0 + j) * pl),
-                         s.spec.p + j * s.ps);
+    s.fft.forward(F + static_cast<std::size_t>(s.j0 + j) * pl, s.spec.p + j * s.ps);
     if (j == 0) X(j)[0] += w * g_bottom;
     if (j == n - 1) X(j)[0] += w * g_top;
   };
   auto inverse = [&](int j, double* src) {
-    fftw_execute_dft_c2r(pc, reinterpret_cast<fftw_complex*>(src),
-                         P + static_cast<std::size_t>(s.j0 + j) * pl);
+    s.fft.inverse(reinterpret_cast<fftw_complex*>(src), P + static_cast<std::size_t>(s.j0 + j) * pl);
   };
   auto eliminate_lower = [&](int j, std::size_t m0, std::size_t m1) {
     if (j == 0)

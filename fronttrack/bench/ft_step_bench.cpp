@@ -8,10 +8,12 @@
 #include <fftw3.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <complex>
 #include <vector>
 
 #include "front_solver.hpp"
+#include "plane_fft.hpp"
 #include "io/case_file.hpp"
 
 using namespace caps;
@@ -67,6 +69,39 @@ void BM_FftSkeleton(benchmark::State& st) {
   fftw_destroy_plan(inv);
 }
 
+// The same skeleton with the solvers' own plane transform (plane_fft.hpp: the 1-D row and column
+// plans of the compiled-in wisdom) in place of FFTW's 2-D ESTIMATE plan: the floor of today's
+// transforms, for a second ratio (README, Benchmarks). BM_FftSkeleton stays the fixed baseline.
+void BM_FftSkeletonPlaneFft(benchmark::State& st) {
+  const int nx = 96, ny = 96, nz = 48, nh = nx / 2 + 1;
+  const std::size_t modes = static_cast<std::size_t>(nh) * nz, ps = (modes + 3) / 4 * 4;
+  ft::FftwArray<double> real(static_cast<std::size_t>(nx) * nz * ny);
+  ft::FftwArray<fftw_complex> spec(ps * ny);
+  std::fill(real.p, real.p + static_cast<std::size_t>(nx) * nz * ny, 1.0);
+  const ft::PlaneFft fft(nx, nz, FFTW_ESTIMATE);
+  auto* c = reinterpret_cast<std::complex<double>*>(spec.p);
+  for (auto _ : st) {
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      fft.forward(real.p + static_cast<std::size_t>(j) * nx * nz, spec.p + j * ps);
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < modes; ++m) {
+      std::complex<double> prev = 0.0;
+      for (int j = 0; j < ny; ++j) {
+        auto& v = c[j * ps + m];
+        v = (v + prev) * 0.25;
+        prev = v;
+      }
+      for (int j = ny - 2; j >= 0; --j) c[j * ps + m] += 0.25 * c[(j + 1) * ps + m];
+    }
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      fft.inverse(spec.p + j * ps, real.p + static_cast<std::size_t>(j) * nx * nz);
+    benchmark::DoNotOptimize(real.p);
+  }
+  st.counters["from_wisdom"] = fft.from_wisdom();
+}
+
 void BM_FrontTrackingStep(benchmark::State& st) {
   Case c = parse_case(kCase, "bench");
   c.particle.viscosity_ratio = static_cast<double>(st.range(0)) / 10.0;
@@ -94,6 +129,7 @@ void BM_FrontTrackingStep(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_FftSkeleton)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FftSkeletonPlaneFft)->UseRealTime()->Unit(benchmark::kMillisecond);
 // Arguments: 10 λ (λ = 1, 0.2, 5); the base-flow advection implicit (1) or explicit (0).
 BENCHMARK(BM_FrontTrackingStep)->Args({10, 1})->Args({10, 0})->Args({2, 1})->Args({50, 1})->UseRealTime()
     ->Unit(benchmark::kMillisecond)->MinTime(5.0);
