@@ -27,3 +27,8 @@ if(TARGET caps_fronttrack)
   add_executable(ft_fftw_wisdom tools/fftw_wisdom_main.cpp)
   target_link_libraries(ft_fftw_wisdom PRIVATE caps_fronttrack)
 endif()
+if(TARGET caps_fronttrack)
+  # The front of a held capsule at given times (validation/ft/membrane_state.py); not ftcapsule.
+  add_executable(ft_held_front tools/held_front_main.cpp)
+  target_link_libraries(ft_held_front PRIVATE caps_fronttrack)
+endif()

@@ -89,6 +89,8 @@ if(CAPS_PYTHON3)
            COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/compare_runs_test.py)
   add_test(NAME Validation.series_windows
            COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/series_windows_test.py)
+  add_test(NAME Validation.membrane_state
+           COMMAND ${CAPS_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/validation/membrane_state_test.py)
 endif()
 if(CAPS_PYTHON3 AND CAPS_SNAKEMAKE AND TARGET caps_analyze AND TARGET bemcapsule AND TARGET ftcapsule)
   add_test(NAME Validation.smoke
