@@ -72,6 +72,8 @@ void BM_FftSkeleton(benchmark::State& st) {
 // The same skeleton with the solvers' own plane transform (plane_fft.hpp: the 1-D row and column
 // plans of the compiled-in wisdom) in place of FFTW's 2-D ESTIMATE plan: the floor of today's
 // transforms, for a second ratio (README, Benchmarks). BM_FftSkeleton stays the fixed baseline.
+// Its y sweep repeats BM_FftSkeleton's rather than sharing a function with it: factoring the sweep
+// out slowed that fixed baseline by ≈ 4 % (2.80 → 2.92 ms, alternated runs).
 void BM_FftSkeletonPlaneFft(benchmark::State& st) {
   const int nx = 96, ny = 96, nz = 48, nh = nx / 2 + 1;
   const std::size_t modes = static_cast<std::size_t>(nh) * nz, ps = (modes + 3) / 4 * 4;

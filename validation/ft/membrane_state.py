@@ -9,34 +9,30 @@ Measures, per time (lengths in units of a):
   area             the membrane's area (sum of its flat triangles)
   J min / max      area dilation of a triangle, current / reference area
   frac. τ₂ < 0     fraction of triangles whose smaller neo-Hookean tension is compressive:
-                   τ₂ = G_s/(λ₁λ₂)(λ₂² − 1/(λ₁λ₂)²) < 0  ⇔  λ₁λ₂² < 1 − 10⁻⁹ (principal stretches of the
-                   flat triangle from the reference one, λ₁ ≥ λ₂; the law of common/laws/neo_hookean.hpp)
+                   τ₂ = G_s/(λ₁λ₂)(λ₂² − 1/(λ₁λ₂)²) < −10⁻⁹ G_s, with the principal stretches λ₁ ≥ λ₂ of the
+                   flat triangle from the reference one (membrane_roughness.py's stretches and
+                   neo_hookean_tau2: the law of common/laws/neo_hookean.hpp)
   dihedral mean / p99 / max
                    the angle between the normals of the two triangles of every edge, degrees. A smooth
                    surface meshed like the reference gives the sphere's value (2.5° for the 2562-node
                    icosphere, 5.0° for 642 nodes) times its curvature; folded triangle pairs give ~180°.
 Positions from ft_held_front are the front's own (unwrapped) coordinates; snapshots of bemcapsule are
-unbounded. Python 3 with numpy (and h5py for --snapshots).
+unbounded. Python 3 with numpy and h5py.
 """
+import os
 import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from membrane_roughness import neo_hookean_tau2, stretches  # noqa: E402
+
 
 def state(tri, X0, X):
     a, b, c = (X[tri[:, i]] for i in range(3))
-    A, B, C = (X0[tri[:, i]] for i in range(3))
     n = np.cross(b - a, c - a)
     area = 0.5 * np.linalg.norm(n, axis=1)
-    n0 = np.cross(B - A, C - A)
-    area0 = 0.5 * np.linalg.norm(n0, axis=1)
-    e1 = (B - A) / np.linalg.norm(B - A, axis=1)[:, None]
-    e2 = np.cross(n0 / (2 * area0)[:, None], e1)
-    ref = lambda v: np.stack([np.einsum('ij,ij->i', v, e1), np.einsum('ij,ij->i', v, e2)], 1)
-    Dm = np.stack([ref(B - A), ref(C - A)], 2)      # reference edges in the triangle's plane, 2 × 2
-    F = np.stack([b - a, c - a], 2) @ np.linalg.inv(Dm)  # 3 × 2 deformation gradient
-    ev = np.linalg.eigvalsh(np.transpose(F, (0, 2, 1)) @ F)
-    l2, l1 = np.sqrt(ev[:, 0]), np.sqrt(ev[:, 1])
+    l1, l2 = stretches(X0, X, tri)
     un = n / np.linalg.norm(n, axis=1)[:, None]
     edges = {}
     for t, (i, j, k) in enumerate(tri):
@@ -45,9 +41,9 @@ def state(tri, X0, X):
     pairs = np.array([v for v in edges.values() if len(v) == 2])
     cosang = np.clip(np.einsum('ij,ij->i', un[pairs[:, 0]], un[pairs[:, 1]]), -1.0, 1.0)
     ang = np.degrees(np.arccos(cosang))
-    J = area / area0
+    J = l1 * l2
     return {"area": area.sum(), "J min": J.min(), "J max": J.max(),
-            "frac. τ₂ < 0": float(np.mean(l1 * l2 ** 2 < 1 - 1e-9)),
+            "frac. τ₂ < 0": float(np.mean(neo_hookean_tau2(l1, l2, 1.0) < -1e-9)),
             "dihedral mean": ang.mean(), "dihedral p99": np.percentile(ang, 99), "dihedral max": ang.max()}
 
 
