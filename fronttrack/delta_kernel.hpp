@@ -39,15 +39,17 @@ inline const double kBao6K = 59.0 / 60.0 - std::sqrt(29.0) / 20.0;
 // Weights of the 4-point kernels on the points i0 + m, m = 0..3, for a position ξ (grid units)
 // with u = ξ − (i0 + 1) ∈ [0, 1): w[m] = φ(u + 1 − m). One sincos (or two square roots) per
 // call instead of four kernel evaluations; the four cosines are quarter-period shifts of one.
+// (one square root for Peskin4).
 inline std::array<double, 4> weights4(double u, Kernel k = Kernel::Cosine4) {
   if (k == Kernel::Cosine4) {
     const double c = std::cos(0.5 * std::numbers::pi * u), s = std::sin(0.5 * std::numbers::pi * u);
     return {0.25 * (1.0 - s), 0.25 * (1.0 + c), 0.25 * (1.0 + s), 0.25 * (1.0 - c)};
   }
-  // Inner points from the |r| ≤ 1 branch; the outer ones from φ(r) + φ(r ∓ 2) = 1/2.
-  const double w1 = (3.0 - 2.0 * u + std::sqrt(1.0 + 4.0 * u - 4.0 * u * u)) / 8.0;
-  const double v = 1.0 - u;
-  const double w2 = (3.0 - 2.0 * v + std::sqrt(1.0 + 4.0 * v - 4.0 * v * v)) / 8.0;
+  // Inner points from the |r| ≤ 1 branch, φ(u) and φ(1 − u), which share the root
+  // √(1 + 4u(1 − u)); the outer ones from φ(r) + φ(r ∓ 2) = 1/2.
+  const double q = std::sqrt(1.0 + 4.0 * u * (1.0 - u));
+  const double w1 = (3.0 - 2.0 * u + q) / 8.0;
+  const double w2 = (1.0 + 2.0 * u + q) / 8.0;
   return {0.5 - w2, w1, w2, 0.5 - w1};
 }
 

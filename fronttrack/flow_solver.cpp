@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "operators.hpp"
+#include "predictor_rhs.hpp"
 
 namespace caps::ft {
 
@@ -72,24 +73,29 @@ void FlowSolver::set_viscosity(const Viscosity* mu_n, const Viscosity* mu_np1, d
     viscous_solve_ = std::make_unique<ViscousSolve>(g_);
 }
 
-void FlowSolver::step(double dt, const Velocity& f) {
+void FlowSolver::step(double dt, const Velocity& f, PlaneRange f_planes) {
   const double a = props_.rho / dt;
-  {
-    Stopwatch sw(timers.advection);
-    advection(u, N_, adv_work_);
-    if (implicit_base()) add_base_advection(u, props_.U_top, -1.0, N_);  // N − L_U u
-  }
-  if (!have_history) {  // first step: forward Euler advection (AB2 with Nⁿ⁻¹ = Nⁿ)
-    N_prev = N_;
-    dt_prev = dt;
-  }
-  const double r = dt / dt_prev;
-  {
+  const bool first = !have_history;  // first step: forward Euler advection (AB2 with Nⁿ⁻¹ = Nⁿ)
+  const double r = first ? 1.0 : dt / dt_prev;
+  if (mu_) {
+    {
+      Stopwatch sw(timers.advection);
+      advection(u, N_, adv_work_);
+      if (implicit_base()) add_base_advection(u, props_.U_top, -1.0, N_);  // N − L_U u
+    }
+    if (first) N_prev = N_;
     Stopwatch sw(timers.viscous);
-    if (mu_)
-      predict_variable(a, r, f);
-    else
-      predict_uniform(a, r, f);
+    predict_variable(a, r, f);
+  } else {
+    {
+      // Nⁿ and the predictor's right-hand side in one pass (timed as the advection).
+      Stopwatch sw(timers.advection);
+      const PredictorTerms t{2.0 * a, props_.rho, r, implicit_base() ? props_.U_top : 0.0, first,
+                             f_planes};
+      predictor_rhs(u, N_prev, f, p, t, adv_work_, N_, rhs_);
+    }
+    Stopwatch sw(timers.viscous);
+    predict_uniform(a);
   }
   Stopwatch sw(timers.poisson);
   // Projection; the rotational pressure update with the uniform μ or the cell's μⁿ⁺¹.
@@ -136,13 +142,12 @@ void FlowSolver::assemble_rhs(double a, double r, const Velocity* visc, const Ve
   }
 }
 
-void FlowSolver::predict_uniform(double a, double r, const Velocity& f) {
+void FlowSolver::predict_uniform(double a) {
   // Crank–Nicolson (a − b∇²)u* = (a + b∇²)uⁿ + R without the explicit Laplacian: φ = u* + uⁿ
   // solves (a − b∇²)φ = 2a uⁿ + R with the wall values of u* + uⁿ (2U on the top wall for u),
   // then u* = φ − uⁿ. The same discrete operator and wall values as the two halves.
+  // rhs_ = 2a uⁿ − ρ AB2(N) + f − ∇pⁿ, from predictor_rhs.
   const double b = 0.5 * props_.mu, U = props_.U_top;
-  assemble_rhs(2.0 * a, r, nullptr, f);
-  add_gradient(p, -1.0, rhs_);  // − ∇pⁿ
   solve_component(0, a, b, rhs_.u, lap_.u, 2.0 * U);
   solve_component(1, a, b, rhs_.v, lap_.v);
   solve_component(2, a, b, rhs_.w, lap_.w);

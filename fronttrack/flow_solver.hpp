@@ -62,8 +62,9 @@ class FlowSolver {
  public:
   FlowSolver(const Grid& g, FluidProperties props);
   void set_couette();  // u = U y / L_y, v = w = 0, p = 0
-  // Advances u, p by dt with the body-force density f (force per volume on the faces).
-  void step(double dt, const Velocity& f);
+  // Advances u, p by dt with the body-force density f (force per volume on the faces), which
+  // must be zero outside the y planes f_planes.
+  void step(double dt, const Velocity& f, PlaneRange f_planes = PlaneRange::every());
   StepTimers timers;
   // Variable viscosity for the following steps: μⁿ and μⁿ⁺¹ of each step (nullptr: the uniform μ
   // of the properties). The objects must outlive their use; their values change between steps.
@@ -104,7 +105,7 @@ class FlowSolver {
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;
   void assemble_rhs(double a, double r, const Velocity* visc, const Velocity& f);
-  void predict_uniform(double a, double r, const Velocity& f);
+  void predict_uniform(double a);  // rhs_ from predictor_rhs
   void predict_variable(double a, double r, const Velocity& f);
   void pressure_extrapolation(double r);
 };

@@ -128,7 +128,7 @@ void FrontSolver::step(double dt) {
     for (std::size_t n = 0; n < X.size(); ++n) X_mu_[n] = X[n] + dt * U0[n];  // X̃ⁿ⁺¹
     update_viscosity(X_mu_, *mu_np1_);
   }
-  flow_.step(dt, f_);
+  flow_.step(dt, f_, f_planes_);
   {
     Stopwatch sw(tm.spread_interp);
     interpolate(stencils_, flow_.u, U1, U);

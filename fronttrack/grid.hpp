@@ -53,6 +53,13 @@ struct Field {
   double operator()(int i, int j, int k) const { return data[g.at(i, j, k)]; }
 };
 
+// A range of y planes [lo, hi] of a field, empty if hi < lo; every = all planes.
+struct PlaneRange {
+  int lo = 0, hi = -1;
+  static constexpr PlaneRange every() { return {0, 1 << 30}; }
+  bool contains(int j) const { return j >= lo && j <= hi; }
+};
+
 struct Velocity {
   Field u, v, w;
   explicit Velocity(const Grid& g) : u(g, g.ny), v(g, g.ny + 1), w(g, g.ny) {}
@@ -61,7 +68,10 @@ struct Velocity {
 inline int wrap(int i, int n) { return ((i % n) + n) % n; }
 
 // body(i, i − 1, i + 1) for i = 0..n−1 with periodic neighbours: the two ends apart, so that the
-// interior loop has plain neighbours and vectorises (the operators' row loops).
+// interior loop has plain neighbours and vectorises (the operators' row loops). The body must
+// write only what it alone reads at i (no value written at i is read at i ± 1 in the same row):
+// the interior loop is declared free of loop-carried dependences, because with the many row
+// pointers of the operators the compiler otherwise gives up its alias checks and stays scalar.
 template <class F>
 inline void for_each_periodic(int n, F&& body) {
   if (n == 1) {
@@ -69,6 +79,7 @@ inline void for_each_periodic(int n, F&& body) {
     return;
   }
   body(0, n - 1, 1);
+#pragma omp simd
   for (int i = 1; i < n - 1; ++i) body(i, i - 1, i + 1);
   body(n - 1, n - 2, 0);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "advection_rows.hpp"
+
 namespace caps::ft {
 
 // The loops below walk rows of fixed (j, k) with for_each_periodic (grid.hpp); the arithmetic
@@ -55,72 +57,79 @@ void advection(const Velocity& q, Velocity& N) {
   advection(q, N, w);
 }
 
-AdvectionWork::AdvectionWork(const Grid& g) : uv(g, g.ny + 1), uw(g, g.ny), vw(g, g.ny + 1) {}
+AdvectionWork::AdvectionWork(const Grid& grid) : g(grid) {}
+
+void AdvectionWork::reserve_threads(int n) {
+  if (static_cast<int>(threads.size()) >= n) return;
+  threads.resize(n);
+  for (Planes& t : threads) {
+    t.uv.resize(2 * g.plane());
+    t.vw.resize(2 * g.plane());
+    t.uw.resize(g.plane());
+  }
+}
+
+// Each edge product computed once per call, e.g. uv at the x–y edge (i dx, j dy): u averaged in
+// y times v averaged in x. uv and vw vanish on the wall planes j = 0, ny, where v = 0.
+void edge_plane_uv_vw(const Velocity& q, int j, double* UV, double* VW) {
+  const Grid& g = q.u.g;
+  const int nx = g.nx, nz = g.nz;
+  auto row = [&](const Field& f, int jj, int k) { return &f.data[g.at(0, jj, k)]; };
+  if (j == 0 || j == g.ny) {
+    std::fill(UV, UV + g.plane(), 0.0);
+    std::fill(VW, VW + g.plane(), 0.0);
+    return;
+  }
+  for (int k = 0; k < nz; ++k) {
+    const int km = k == 0 ? nz - 1 : k - 1;
+    double *uv = UV + static_cast<std::size_t>(k) * nx, *vw = VW + static_cast<std::size_t>(k) * nx;
+    const double *Uj = row(q.u, j, k), *Ujm = row(q.u, j - 1, k), *Vj = row(q.v, j, k),
+                 *Vkm = row(q.v, j, km), *Wj = row(q.w, j, k), *Wjm = row(q.w, j - 1, k);
+    for_each_periodic(nx, [&](int i, int im, int) {
+      uv[i] = 0.25 * (Ujm[i] + Uj[i]) * (Vj[im] + Vj[i]);
+      vw[i] = 0.25 * (Vkm[i] + Vj[i]) * (Wjm[i] + Wj[i]);
+    });
+  }
+}
+
+void edge_plane_uw(const Velocity& q, int j, double* UW) {
+  const Grid& g = q.u.g;
+  const int nx = g.nx, nz = g.nz;
+  auto row = [&](const Field& f, int k) { return &f.data[g.at(0, j, k)]; };
+  for (int k = 0; k < nz; ++k) {
+    const int km = k == 0 ? nz - 1 : k - 1;
+    const double *Uj = row(q.u, k), *Ukm = row(q.u, km), *Wj = row(q.w, k);
+    double* uw = UW + static_cast<std::size_t>(k) * nx;
+    for_each_periodic(nx, [&](int i, int im, int) {
+      uw[i] = 0.25 * (Ukm[i] + Uj[i]) * (Wj[im] + Wj[i]);
+    });
+  }
+}
+
+namespace {
+
+// advection_rows' sink that stores N.
+struct StoreN {
+  Velocity* N;
+  double *nu = nullptr, *nw = nullptr, *nv = nullptr;
+  void cells(int j, int k) {
+    const std::size_t o = N->u.g.at(0, j, k);
+    nu = &N->u.data[o];
+    nw = &N->w.data[o];
+  }
+  void put_u(int i, int, int, double x) { nu[i] = x; }
+  void put_w(int i, int, int, double x) { nw[i] = x; }
+  void faces(int j, int k) { nv = &N->v.data[N->v.g.at(0, j, k)]; }
+  void put_v(int i, int, int, double v) { nv[i] = v; }
+};
+
+}  // namespace
 
 void advection(const Velocity& q, Velocity& N, AdvectionWork& work) {
   const Grid& g = q.u.g;
-  const int nx = g.nx, ny = g.ny, nz = g.nz;
-  const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
-  const Field &u = q.u, &v = q.v, &w = q.w;
-  Field &UV = work.uv, &UW = work.uw, &VW = work.vw;
-  auto row = [&](const Field& f, int j, int k) { return &f.data[g.at(0, j, k)]; };
-  auto out = [&](Field& f, int j, int k) { return &f.data[g.at(0, j, k)]; };
-  // Edge products, each computed once, e.g. uv at the x–y edge (i dx, j dy): u averaged in y
-  // times v averaged in x. uv and vw vanish on the wall planes j = 0, ny, where v = 0.
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j)
-    for (int k = 0; k < nz; ++k) {
-      const int km = k == 0 ? nz - 1 : k - 1;
-      double *uv = out(UV, j, k), *vw = out(VW, j, k);
-      if (j == 0 || j == ny) {
-        std::fill(uv, uv + nx, 0.0);
-        std::fill(vw, vw + nx, 0.0);
-      } else {
-        const double *Uj = row(u, j, k), *Ujm = row(u, j - 1, k), *Vj = row(v, j, k),
-                     *Vkm = row(v, j, km), *Wj = row(w, j, k), *Wjm = row(w, j - 1, k);
-        for_each_periodic(nx, [&](int i, int im, int) {
-          uv[i] = 0.25 * (Ujm[i] + Uj[i]) * (Vj[im] + Vj[i]);
-          vw[i] = 0.25 * (Vkm[i] + Vj[i]) * (Wjm[i] + Wj[i]);
-        });
-      }
-      if (j < ny) {
-        const double *Uj = row(u, j, k), *Ukm = row(u, j, km), *Wj = row(w, j, k);
-        double* uw = out(UW, j, k);
-        for_each_periodic(nx, [&](int i, int im, int) {
-          uw[i] = 0.25 * (Ukm[i] + Uj[i]) * (Wj[im] + Wj[i]);
-        });
-      }
-    }
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < ny; ++j)
-    for (int k = 0; k < nz; ++k) {
-      const int kp = k == nz - 1 ? 0 : k + 1, km = k == 0 ? nz - 1 : k - 1;
-      const double *Uj = row(u, j, k), *Wj = row(w, j, k), *Wkp = row(w, j, kp),
-                   *Wkm = row(w, j, km);
-      const double *uv = row(UV, j, k), *uvp = row(UV, j + 1, k), *uw = row(UW, j, k),
-                   *uwp = row(UW, j, kp), *vw = row(VW, j, k), *vwp = row(VW, j + 1, k),
-                   *vwkp = row(VW, j, kp);
-      double *Nu = out(N.u, j, k), *Nw = out(N.w, j, k);
-      for_each_periodic(nx, [&](int i, int im, int ip) {
-        // u at (i dx, (j+½) dy, (k+½) dz)
-        const double a = 0.5 * (Uj[i] + Uj[ip]), b = 0.5 * (Uj[im] + Uj[i]);
-        Nu[i] = (a * a - b * b) * ix + (uvp[i] - uv[i]) * iy + (uwp[i] - uw[i]) * iz;
-        // w at ((i+½) dx, (j+½) dy, k dz)
-        const double c = 0.5 * (Wj[i] + Wkp[i]), d = 0.5 * (Wkm[i] + Wj[i]);
-        Nw[i] = (uw[ip] - uw[i]) * ix + (vwp[i] - vw[i]) * iy + (c * c - d * d) * iz;
-      });
-      // v at ((i+½) dx, j dy, (k+½) dz), interior faces j = 1..ny−1
-      if (j > 0) {
-        const double *Vj = row(v, j, k), *Vjp = row(v, j + 1, k), *Vjm = row(v, j - 1, k);
-        double* Nv = out(N.v, j, k);
-        for_each_periodic(nx, [&](int i, int, int ip) {
-          const double a = 0.5 * (Vj[i] + Vjp[i]), b = 0.5 * (Vjm[i] + Vj[i]);
-          Nv[i] = (uv[ip] - uv[i]) * ix + (a * a - b * b) * iy + (vwkp[i] - vw[i]) * iz;
-        });
-      }
-    }
-  for (int k = 0; k < nz; ++k)
-    for (int i = 0; i < nx; ++i) N.v(i, 0, k) = N.v(i, ny, k) = 0.0;
+  advection_rows(q, work, StoreN{&N});
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i) N.v(i, 0, k) = N.v(i, g.ny, k) = 0.0;
 }
 
 void add_shear_advection(const Field& q, bool yface, double U_top, double s, Field& out) {

@@ -111,7 +111,9 @@ double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>&
   const std::size_t nx = s.g.nx;
   // Accumulate the W² rows of W x values first (one W-wide update per row when the x stencil
   // is not split by the seam), then weight by the x kernel.
-  std::array<double, W> acc{};
+  // One accumulator per y plane: W short chains of dependent multiply–adds instead of one of
+  // W², which would leave the loop waiting on the adder's latency.
+  std::array<std::array<double, W>, W> acc{};
   const bool contiguous = X.idx[W - 1] == X.idx[0] + W - 1;
   for (int m = 0; m < W; ++m) {
     const double* plane = field.data() + s.g.plane() * (Y.i0 + m);
@@ -121,14 +123,16 @@ double interp_node(const DeltaStencils& s, Offsets o, const std::vector<double>&
       if (contiguous) {
         row += X.idx[0];
 #pragma omp simd
-        for (int l = 0; l < W; ++l) acc[l] += wyz * row[l];
+        for (int l = 0; l < W; ++l) acc[m][l] += wyz * row[l];
       } else {
-        for (int l = 0; l < W; ++l) acc[l] += wyz * row[X.idx[l]];
+        for (int l = 0; l < W; ++l) acc[m][l] += wyz * row[X.idx[l]];
       }
     }
   }
-  double sum = acc[0] * X.w[0];
-  for (int l = 1; l < W; ++l) sum += acc[l] * X.w[l];
+  for (int m = 1; m < W; ++m)
+    for (int l = 0; l < W; ++l) acc[0][l] += acc[m][l];
+  double sum = acc[0][0] * X.w[0];
+  for (int l = 1; l < W; ++l) sum += acc[0][l] * X.w[l];
   return sum;
 }
 
@@ -164,6 +168,8 @@ Stencil1D placed(const double* w, int base, int lo, int hi, int first, int W) {
 double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
   const int first = loc == Loc::YFace ? 1 : 0;  // the lowest plane that is not a ghost or a wall
   if (st.i0 >= first && st.i0 + W - 1 <= ny - 1) {
+    // Both end weights nonzero (the common case): the general placement below returns st.
+    if (st.w[0] != 0.0 && st.w[W - 1] != 0.0) return 0.0;
     // Nothing folds. The same stencil as the general path below: its weights from the first
     // nonzero one to the last, placed with the same first index, so that the node falls in the
     // same y bucket of the spreading order.

@@ -64,10 +64,7 @@ struct DeltaStencils {
               WallMode m = WallMode::Mirror);
 };
 
-// The y planes [lo, hi] that spreading with s can write (in any component); empty if hi < lo.
-struct PlaneRange {
-  int lo = 0, hi = -1;
-};
+// The y planes [lo, hi] that spreading with s can write (in any component; PlaneRange: grid.hpp).
 PlaneRange touched_planes(const DeltaStencils& s);
 // Sets planes r.lo..r.hi of u, v and w to zero (those that exist in each component).
 void clear_planes(Velocity& f, PlaneRange r);

@@ -1,6 +1,6 @@
 // Cost of the front ↔ grid transfer at production size: 10242 nodes (icosphere level 5, radius a)
 // on the 96 × 96 × 48 grid of the 10a × 10a × 5a box, centre 1.5a above the wall. Argument:
-// number of OpenMP threads. "Stencils" is the per-node kernel-weight setup into a reused
+// number of OpenMP threads (BM_Stencils: and the kernel). "Stencils" is the per-node kernel-weight setup into a reused
 // DeltaStencils; the Grid-taking calls (Spread, Interpolate) build a fresh one each time, the
 // *Precomputed ones exclude it.
 #include <benchmark/benchmark.h>
@@ -34,9 +34,10 @@ void set_threads(benchmark::State& st) {
 
 void BM_Stencils(benchmark::State& st) {
   set_threads(st);
+  const Kernel k = st.range(1) ? Kernel::Peskin4 : Kernel::Cosine4;
   DeltaStencils s;
   for (auto _ : st) {
-    s.assign(kGrid, nodes());
+    s.assign(kGrid, nodes(), k);
     benchmark::DoNotOptimize(s.y[0].data());
   }
 }
@@ -89,7 +90,8 @@ void BM_InterpolatePrecomputed(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_Stencils)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+// Arguments: threads; the kernel: 0 the cosine one, 1 Peskin's 4-point (the case files' default).
+BENCHMARK(BM_Stencils)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Spread)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpreadPrecomputed)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Interpolate)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
