@@ -85,7 +85,7 @@ void FlowSolver::step(double dt, const Velocity& f, PlaneRange f_planes) {
     }
     if (first) N_prev = N_;
     Stopwatch sw(timers.viscous);
-    predict_variable(a, r, f);
+    predict_variable(a, r, f, f_planes);
   } else {
     {
       // Nⁿ and the predictor's right-hand side in one pass (timed as the advection).
@@ -115,29 +115,32 @@ void FlowSolver::step(double dt, const Velocity& f, PlaneRange f_planes) {
   have_history = true;
 }
 
-// rhs = a uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] + visc + f, component by component (no visc term
-// when visc is null).
-void FlowSolver::assemble_rhs(double a, double r, const Velocity* visc, const Velocity& f) {
+// rhs = a uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] + visc + f, component by component; f is read only on
+// the planes f_planes (zero elsewhere, so those entries are the same without it). The uniform-μ
+// step builds its right-hand side in predictor_rhs instead.
+void FlowSolver::assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f,
+                              PlaneRange f_planes) {
   const double rho = props_.rho, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
   const Field* q[3] = {&u.u, &u.v, &u.w};
   const Field* N[3] = {&N_.u, &N_.v, &N_.w};
   const Field* Np[3] = {&N_prev.u, &N_prev.v, &N_prev.w};
   const Field* F[3] = {&f.u, &f.v, &f.w};
+  const Field* V[3] = {&visc.u, &visc.v, &visc.w};
   Field* R[3] = {&rhs_.u, &rhs_.v, &rhs_.w};
+  const std::size_t pl = g_.plane();
   for (int c = 0; c < 3; ++c) {
-    const std::size_t n = q[c]->data.size();
     const double *x = q[c]->data.data(), *nn = N[c]->data.data(), *np = Np[c]->data.data(),
-                 *fc = F[c]->data.data();
+                 *fc = F[c]->data.data(), *vc = V[c]->data.data();
     double* rc = R[c]->data.data();
-    if (visc) {
-      const Field* V[3] = {&visc->u, &visc->v, &visc->w};
-      const double* vc = V[c]->data.data();
 #pragma omp parallel for schedule(static)
-      for (std::size_t m = 0; m < n; ++m)
-        rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m] + fc[m];
-    } else {
-#pragma omp parallel for schedule(static)
-      for (std::size_t m = 0; m < n; ++m) rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + fc[m];
+    for (int j = 0; j < q[c]->planes; ++j) {
+      const std::size_t m0 = pl * j, m1 = m0 + pl;
+      if (f_planes.contains(j)) {
+        for (std::size_t m = m0; m < m1; ++m)
+          rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m] + fc[m];
+      } else {
+        for (std::size_t m = m0; m < m1; ++m) rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m];
+      }
     }
   }
 }
@@ -172,14 +175,14 @@ void FlowSolver::pressure_extrapolation(double r) {
   }
 }
 
-void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
+void FlowSolver::predict_variable(double a, double r, const Velocity& f, PlaneRange f_planes) {
   const double U = props_.U_top;
   if (scheme_ == ViscousScheme::ConjugateGradient) {
     // rhs = a uⁿ − ρ AB2(N) + ½ V(μⁿ, uⁿ; U) + ½ (top-wall part of V(μⁿ⁺¹, u*; U)) + f − ∇p̃
     stress_div_->apply(*mu_n_, u, lap_, U);
     for (Field* fl : {&lap_.u, &lap_.v, &lap_.w})
       for (double& x : fl->data) x *= 0.5;
-    assemble_rhs(a, r, &lap_, f);
+    assemble_rhs(a, r, lap_, f, f_planes);
     add_top_wall_term(*mu_, U, 0.5, rhs_.u);
     pressure_extrapolation(r);
     add_gradient(p, -1.0, rhs_);
@@ -222,7 +225,7 @@ void FlowSolver::predict_variable(double a, double r, const Velocity& f) {
     add_base_advection(u_ext_, U, -0.5 * props_.rho, lap_);
     add_base_advection(u, U, -0.5 * props_.rho, lap_);
   }
-  assemble_rhs(a, r, &lap_, f);
+  assemble_rhs(a, r, lap_, f, f_planes);
   pressure_extrapolation(r);
   add_gradient(p, -1.0, rhs_);
   solve_component(0, a, b0, rhs_.u, u.u);

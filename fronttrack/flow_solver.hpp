@@ -104,9 +104,9 @@ class FlowSolver {
   Velocity u_ext_;  // ũ (SemiImplicit)
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;
-  void assemble_rhs(double a, double r, const Velocity* visc, const Velocity& f);
+  void assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f, PlaneRange f_planes);
   void predict_uniform(double a);  // rhs_ from predictor_rhs
-  void predict_variable(double a, double r, const Velocity& f);
+  void predict_variable(double a, double r, const Velocity& f, PlaneRange f_planes);
   void pressure_extrapolation(double r);
 };
 

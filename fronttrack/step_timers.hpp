@@ -5,6 +5,8 @@
 
 namespace caps::ft {
 
+// advection: at λ = 1 also the predictor's right-hand side, built in the same pass
+// (predictor_rhs.hpp); viscous: the predictor's solves (and at λ ≠ 1 its right-hand side).
 struct StepTimers {
   double advection = 0, viscous = 0, poisson = 0, membrane = 0, spread_interp = 0, front = 0;
   double indicator = 0;  // λ ≠ 1: indicator function and viscosity fields

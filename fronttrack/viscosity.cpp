@@ -1,5 +1,7 @@
 #include "viscosity.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -67,124 +69,176 @@ void Viscosity::update_edges() {
   max = *hi;
 }
 
-StressDivergence::StressDivergence(const Grid& g)
-    : txx_(g, g.ny), tyy_(g, g.ny), tzz_(g, g.ny), txy_(g, g.ny + 1), tyz_(g, g.ny + 1),
-      txz_(g, g.ny) {}
+StressDivergence::StressDivergence(const Grid& g) : g_(g) {}
+
+namespace {
+
+using Planes = StressDivergence::Planes;
+
+// The shear stresses τ_xy, τ_yz of edge plane j (0..ny) into slot j % 2 of t. u and w below /
+// above the walls: the no-slip ghosts (walls.hpp), built into one row each where a stencil
+// reaches past a wall; every other row is read in place. The rows are walked with i − 1, i + 1
+// inside and the periodic ends done apart, so that the body vectorises (the loops are declared
+// free of dependences: with this many row pointers the compiler's own alias checks give up);
+// the arithmetic is that of the stencils in the header, in the same order.
+void edge_stresses(const Viscosity& mu, const Velocity& u, double u_top, int j, Planes& t) {
+  const Grid& g = u.u.g;
+  const int nx = g.nx, ny = g.ny, nz = g.nz;
+  const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
+  const WallValues wall_u{0.0, u_top}, wall_w{};
+  const Ghost u_lo = reflect(-1, ny, Loc::XFace, Bc::Dirichlet),
+              u_hi = reflect(ny, ny, Loc::XFace, Bc::Dirichlet);
+  const std::size_t slot = (j % 2) * g.plane();
+  for (int k = 0; k < nz; ++k) {
+    const int km = prev(k, nz);
+    // Rows of u, w at j and j − 1 (ghosts at the walls).
+    const double *Uc, *Ud, *Wc, *Wd;
+    if (j == 0) {
+      for (int i = 0; i < nx; ++i) {
+        t.gu[i] = ghost_value(u_lo, u.u(i, 0, k), wall_u);
+        t.gw[i] = ghost_value(u_lo, u.w(i, 0, k), wall_w);
+      }
+      Ud = t.gu.data(), Wd = t.gw.data();
+      Uc = &u.u.data[g.at(0, j, k)], Wc = &u.w.data[g.at(0, j, k)];
+    } else if (j == ny) {
+      for (int i = 0; i < nx; ++i) {
+        t.gu[i] = ghost_value(u_hi, u.u(i, ny - 1, k), wall_u);
+        t.gw[i] = ghost_value(u_hi, u.w(i, ny - 1, k), wall_w);
+      }
+      Uc = t.gu.data(), Wc = t.gw.data();
+      Ud = &u.u.data[g.at(0, j - 1, k)], Wd = &u.w.data[g.at(0, j - 1, k)];
+    } else {
+      Uc = &u.u.data[g.at(0, j, k)], Wc = &u.w.data[g.at(0, j, k)];
+      Ud = &u.u.data[g.at(0, j - 1, k)], Wd = &u.w.data[g.at(0, j - 1, k)];
+    }
+    const double* V = &u.v.data[g.at(0, j, k)];
+    const double* Vkm = &u.v.data[g.at(0, j, km)];
+    const double* mxy = &mu.xy.data[g.at(0, j, k)];
+    const double* myz = &mu.yz.data[g.at(0, j, k)];
+    double* sxy = &t.txy[slot + static_cast<std::size_t>(k) * nx];
+    double* syz = &t.tyz[slot + static_cast<std::size_t>(k) * nx];
+    auto edges = [&](int i, int im) {
+      sxy[i] = mxy[i] * ((Uc[i] - Ud[i]) * iy + (V[i] - V[im]) * ix);
+      syz[i] = myz[i] * ((V[i] - Vkm[i]) * iz + (Wc[i] - Wd[i]) * iy);
+    };
+    edges(0, nx - 1);
+#pragma omp simd
+    for (int i = 1; i < nx; ++i) edges(i, i - 1);
+  }
+}
+
+// The stresses at the cell centres (τ_xx, τ_yy, τ_zz) and on the xz edges of plane j (0..ny − 1)
+// into slot j % 2 of t.
+void cell_stresses(const Viscosity& mu, const Velocity& u, int j, Planes& t) {
+  const Grid& g = u.u.g;
+  const int nx = g.nx, nz = g.nz;
+  const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
+  const std::size_t slot = (j % 2) * g.plane();
+  for (int k = 0; k < nz; ++k) {
+    const int km = prev(k, nz), kp = next(k, nz);
+    const std::size_t r = slot + static_cast<std::size_t>(k) * nx;
+    const double *Uc = &u.u.data[g.at(0, j, k)], *Wc = &u.w.data[g.at(0, j, k)];
+    const double* V = &u.v.data[g.at(0, j, k)];
+    const double* Vp = &u.v.data[g.at(0, j + 1, k)];
+    const double* Ukm = &u.u.data[g.at(0, j, km)];
+    const double* Wkp = &u.w.data[g.at(0, j, kp)];
+    const double* mc = &mu.centre.data[g.at(0, j, k)];
+    const double* mxz = &mu.xz.data[g.at(0, j, k)];
+    double *sxx = &t.txx[r], *syy = &t.tyy[r], *szz = &t.tzz[r], *sxz = &t.txz[r];
+    auto cells = [&](int i, int im, int ip) {
+      const double m2 = 2.0 * mc[i];
+      sxx[i] = m2 * (Uc[ip] - Uc[i]) * ix;
+      syy[i] = m2 * (Vp[i] - V[i]) * iy;
+      szz[i] = m2 * (Wkp[i] - Wc[i]) * iz;
+      sxz[i] = mxz[i] * ((Uc[i] - Ukm[i]) * iz + (Wc[i] - Wc[im]) * ix);
+    };
+    cells(0, nx - 1, nx > 1 ? 1 : 0);
+#pragma omp simd
+    for (int i = 1; i < nx - 1; ++i) cells(i, i - 1, i + 1);
+    if (nx > 1) cells(nx - 1, nx - 2, 0);
+  }
+}
+
+}  // namespace
 
 void StressDivergence::apply(const Viscosity& mu, const Velocity& u, Velocity& out, double u_top) {
   const Grid& g = u.u.g;
   const int nx = g.nx, ny = g.ny, nz = g.nz;
+  const std::size_t pl = g.plane();
   const double ix = 1 / g.dx(), iy = 1 / g.dy(), iz = 1 / g.dz();
-  // u and w below / above the walls: the no-slip ghosts (walls.hpp), built into one row each
-  // where a stencil reaches past a wall; every other row is read in place. The rows are walked
-  // with i − 1, i + 1 inside and the periodic ends done apart, so that the body vectorises; the
-  // arithmetic is that of the stencils in the header, in the same order.
-  const WallValues wall_u{0.0, u_top}, wall_w{};
-  const Ghost u_lo = reflect(-1, ny, Loc::XFace, Bc::Dirichlet),
-              u_hi = reflect(ny, ny, Loc::XFace, Bc::Dirichlet);
-  // Stresses.
+  const int nt = omp_get_max_threads();
+  if (static_cast<int>(threads_.size()) < nt) {
+    threads_.resize(nt);
+    for (Planes& t : threads_)
+      for (auto* v : {&t.txx, &t.tyy, &t.tzz, &t.txy, &t.tyz, &t.txz}) v->resize(2 * pl);
+    for (Planes& t : threads_) {
+      t.gu.resize(nx);
+      t.gw.resize(nx);
+    }
+  }
 #pragma omp parallel
   {
-    std::vector<double> gu(nx), gw(nx);  // ghost rows of u and w
+    Planes& t = threads_[omp_get_thread_num()];
+    int last = -2;
+    // Face plane j (0..ny) needs the edge stresses of planes j and j + 1 and the cell stresses
+    // of planes j − 1 (τ_yy, for v) and j: a thread's planes are consecutive, so each is made
+    // once, at the first face plane that needs it, except at the start of its range.
 #pragma omp for schedule(static)
-    for (int j = 0; j <= ny; ++j)
+    for (int j = 0; j <= ny; ++j) {
+      if (j != last + 1) {
+        edge_stresses(mu, u, u_top, j, t);
+        if (j >= 1) cell_stresses(mu, u, j - 1, t);
+      }
+      if (j < ny) {
+        edge_stresses(mu, u, u_top, j + 1, t);
+        cell_stresses(mu, u, j, t);
+      }
+      last = j;
+      const std::size_t s0 = (j % 2) * pl, s1 = ((j + 1) % 2) * pl;  // planes j and j ± 1
       for (int k = 0; k < nz; ++k) {
         const int km = prev(k, nz), kp = next(k, nz);
-        // Rows of u, w at j and j − 1 (ghosts at the walls).
-        const double *Uc, *Ud, *Wc, *Wd;
-        if (j == 0) {
-          for (int i = 0; i < nx; ++i) {
-            gu[i] = ghost_value(u_lo, u.u(i, 0, k), wall_u);
-            gw[i] = ghost_value(u_lo, u.w(i, 0, k), wall_w);
-          }
-          Ud = gu.data(), Wd = gw.data();
-          Uc = &u.u.data[g.at(0, j, k)], Wc = &u.w.data[g.at(0, j, k)];
-        } else if (j == ny) {
-          for (int i = 0; i < nx; ++i) {
-            gu[i] = ghost_value(u_hi, u.u(i, ny - 1, k), wall_u);
-            gw[i] = ghost_value(u_hi, u.w(i, ny - 1, k), wall_w);
-          }
-          Uc = gu.data(), Wc = gw.data();
-          Ud = &u.u.data[g.at(0, j - 1, k)], Wd = &u.w.data[g.at(0, j - 1, k)];
+        const std::size_t rk = static_cast<std::size_t>(k) * nx,
+                          rkp = static_cast<std::size_t>(kp) * nx,
+                          rkm = static_cast<std::size_t>(km) * nx;
+        double* ov = &out.v.data[g.at(0, j, k)];
+        if (j == 0 || j == ny) {
+          std::fill(ov, ov + nx, 0.0);
         } else {
-          Uc = &u.u.data[g.at(0, j, k)], Wc = &u.w.data[g.at(0, j, k)];
-          Ud = &u.u.data[g.at(0, j - 1, k)], Wd = &u.w.data[g.at(0, j - 1, k)];
+          const double* sxy = &t.txy[s0 + rk];
+          const double* syy = &t.tyy[s0 + rk];
+          const double* syy_d = &t.tyy[s1 + rk];  // plane j − 1
+          const double* syz = &t.tyz[s0 + rk];
+          const double* syz_p = &t.tyz[s0 + rkp];
+          auto face_v = [&](int i, int ip) {
+            ov[i] = (sxy[ip] - sxy[i]) * ix + (syy[i] - syy_d[i]) * iy + (syz_p[i] - syz[i]) * iz;
+          };
+#pragma omp simd
+          for (int i = 0; i < nx - 1; ++i) face_v(i, i + 1);
+          face_v(nx - 1, 0);
         }
-        const double* V = &u.v.data[g.at(0, j, k)];
-        const double* Vkm = &u.v.data[g.at(0, j, km)];
-        const double* mxy = &mu.xy.data[g.at(0, j, k)];
-        const double* myz = &mu.yz.data[g.at(0, j, k)];
-        double* sxy = &txy_.data[g.at(0, j, k)];
-        double* syz = &tyz_.data[g.at(0, j, k)];
-        auto edges = [&](int i, int im) {
-          sxy[i] = mxy[i] * ((Uc[i] - Ud[i]) * iy + (V[i] - V[im]) * ix);
-          syz[i] = myz[i] * ((V[i] - Vkm[i]) * iz + (Wc[i] - Wd[i]) * iy);
-        };
-        edges(0, nx - 1);
-        for (int i = 1; i < nx; ++i) edges(i, i - 1);
         if (j == ny) continue;
-        const double* Vp = &u.v.data[g.at(0, j + 1, k)];
-        const double* Ukm = &u.u.data[g.at(0, j, km)];
-        const double* Wkp = &u.w.data[g.at(0, j, kp)];
-        const double* mc = &mu.centre.data[g.at(0, j, k)];
-        const double* mxz = &mu.xz.data[g.at(0, j, k)];
-        double* sxx = &txx_.data[g.at(0, j, k)];
-        double* syy = &tyy_.data[g.at(0, j, k)];
-        double* szz = &tzz_.data[g.at(0, j, k)];
-        double* sxz = &txz_.data[g.at(0, j, k)];
-        auto cells = [&](int i, int im, int ip) {
-          const double m2 = 2.0 * mc[i];
-          sxx[i] = m2 * (Uc[ip] - Uc[i]) * ix;
-          syy[i] = m2 * (Vp[i] - V[i]) * iy;
-          szz[i] = m2 * (Wkp[i] - Wc[i]) * iz;
-          sxz[i] = mxz[i] * ((Uc[i] - Ukm[i]) * iz + (Wc[i] - Wc[im]) * ix);
+        const double* sxx = &t.txx[s0 + rk];
+        const double* sxy = &t.txy[s0 + rk];
+        const double* sxy_u = &t.txy[s1 + rk];  // plane j + 1
+        const double* sxz = &t.txz[s0 + rk];
+        const double* sxz_p = &t.txz[s0 + rkp];
+        const double* syz = &t.tyz[s0 + rk];
+        const double* syz_u = &t.tyz[s1 + rk];
+        const double* szz = &t.tzz[s0 + rk];
+        const double* szz_m = &t.tzz[s0 + rkm];
+        double* ou = &out.u.data[g.at(0, j, k)];
+        double* ow = &out.w.data[g.at(0, j, k)];
+        auto faces = [&](int i, int im, int ip) {
+          ou[i] = (sxx[i] - sxx[im]) * ix + (sxy_u[i] - sxy[i]) * iy + (sxz_p[i] - sxz[i]) * iz;
+          ow[i] = (sxz[ip] - sxz[i]) * ix + (syz_u[i] - syz[i]) * iy + (szz[i] - szz_m[i]) * iz;
         };
-        cells(0, nx - 1, nx > 1 ? 1 : 0);
-        for (int i = 1; i < nx - 1; ++i) cells(i, i - 1, i + 1);
-        if (nx > 1) cells(nx - 1, nx - 2, 0);
+        faces(0, nx - 1, nx > 1 ? 1 : 0);
+#pragma omp simd
+        for (int i = 1; i < nx - 1; ++i) faces(i, i - 1, i + 1);
+        if (nx > 1) faces(nx - 1, nx - 2, 0);
       }
-  }
-  // Divergence on the faces.
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j <= ny; ++j)
-    for (int k = 0; k < nz; ++k) {
-      const int km = prev(k, nz), kp = next(k, nz);
-      const std::size_t o = g.at(0, j, k);
-      double* ov = &out.v.data[o];
-      if (j == 0 || j == ny) {
-        std::fill(ov, ov + nx, 0.0);
-      } else {
-        const double* sxy = &txy_.data[o];
-        const double* syy = &tyy_.data[o];
-        const double* syy_d = &tyy_.data[g.at(0, j - 1, k)];
-        const double* syz = &tyz_.data[o];
-        const double* syz_p = &tyz_.data[g.at(0, j, kp)];
-        auto face_v = [&](int i, int ip) {
-          ov[i] = (sxy[ip] - sxy[i]) * ix + (syy[i] - syy_d[i]) * iy + (syz_p[i] - syz[i]) * iz;
-        };
-        for (int i = 0; i < nx - 1; ++i) face_v(i, i + 1);
-        face_v(nx - 1, 0);
-      }
-      if (j == ny) continue;
-      const double* sxx = &txx_.data[o];
-      const double* sxy = &txy_.data[o];
-      const double* sxy_u = &txy_.data[g.at(0, j + 1, k)];
-      const double* sxz = &txz_.data[o];
-      const double* sxz_p = &txz_.data[g.at(0, j, kp)];
-      const double* syz = &tyz_.data[o];
-      const double* syz_u = &tyz_.data[g.at(0, j + 1, k)];
-      const double* szz = &tzz_.data[o];
-      const double* szz_m = &tzz_.data[g.at(0, j, km)];
-      double* ou = &out.u.data[o];
-      double* ow = &out.w.data[o];
-      auto faces = [&](int i, int im, int ip) {
-        ou[i] = (sxx[i] - sxx[im]) * ix + (sxy_u[i] - sxy[i]) * iy + (sxz_p[i] - sxz[i]) * iz;
-        ow[i] = (sxz[ip] - sxz[i]) * ix + (syz_u[i] - syz[i]) * iy + (szz[i] - szz_m[i]) * iz;
-      };
-      faces(0, nx - 1, nx > 1 ? 1 : 0);
-      for (int i = 1; i < nx - 1; ++i) faces(i, i - 1, i + 1);
-      if (nx > 1) faces(nx - 1, nx - 2, 0);
     }
+  }
 }
 
 void add_top_wall_term(const Viscosity& mu, double u_top, double s, Field& out_u) {

@@ -44,7 +44,9 @@ struct Viscosity {
   std::vector<double> inverse_;  // 1/μ at the centres (update_edges' work space)
 };
 
-// Work space of the stress divergence: the six stress components.
+// The stress divergence and its work space: the six stress components of two consecutive y
+// planes per thread, made plane by plane as the divergence needs them (each stress is computed
+// once, and read while it is in cache).
 class StressDivergence {
  public:
   explicit StressDivergence(const Grid& g);
@@ -52,8 +54,14 @@ class StressDivergence {
   // x velocity U (0 for the homogeneous operator).
   void apply(const Viscosity& mu, const Velocity& u, Velocity& out, double u_top);
 
+  // Per thread: slot j % 2 holds plane j of each stress; gu, gw the ghost rows at the walls.
+  struct Planes {
+    std::vector<double> txx, tyy, tzz, txy, tyz, txz, gu, gw;
+  };
+
  private:
-  Field txx_, tyy_, tzz_, txy_, tyz_, txz_;
+  Grid g_;
+  std::vector<Planes> threads_;
 };
 
 // out_u += s × (top-wall part of ∇·τ for u): the only entry of the operator applied to the zero
