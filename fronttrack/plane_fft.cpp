@@ -95,14 +95,15 @@ void PlaneFft::inverse(fftw_complex* in, double* out) const {
 }
 
 std::string measure_plane_wisdom(const std::vector<std::pair<int, int>>& shapes) {
+  // OwnedPlan's destructor takes the planner mutex: the plans are declared before the lock, so
+  // that if planning throws, the lock is released before they are destroyed (no deadlock).
+  OwnedPlan a, b, c, d;
   std::lock_guard lock(planner_mutex());
   fftw_forget_wisdom();
   for (auto [nx, nz] : shapes) {
     const int nh = nx / 2 + 1;
     FftwArray<double> real(static_cast<std::size_t>(nx) * nz);
     FftwArray<fftw_complex> spec(static_cast<std::size_t>(nh) * nz);
-    OwnedPlan a, b, c, d;
-    // OwnedPlan's destructor takes the planner mutex: destroy these after unlocking.
     make_plans(nx, nz, FFTW_MEASURE, false, real.p, spec.p, a, b, c, d);
     fftw_destroy_plan(a.p);
     fftw_destroy_plan(b.p);
