@@ -37,9 +37,9 @@ constexpr int support(Kernel k) {
 inline const double kBao6K = 59.0 / 60.0 - std::sqrt(29.0) / 20.0;
 
 // Weights of the 4-point kernels on the points i0 + m, m = 0..3, for a position ξ (grid units)
-// with u = ξ − (i0 + 1) ∈ [0, 1): w[m] = φ(u + 1 − m). One sincos (or two square roots) per
-// call instead of four kernel evaluations; the four cosines are quarter-period shifts of one.
-// (one square root for Peskin4).
+// with u = ξ − (i0 + 1) ∈ [0, 1): w[m] = φ(u + 1 − m). One sincos (Cosine4) or one square root
+// (Peskin4) per call instead of four kernel evaluations; the four cosines are quarter-period
+// shifts of one.
 inline std::array<double, 4> weights4(double u, Kernel k = Kernel::Cosine4) {
   if (k == Kernel::Cosine4) {
     const double c = std::cos(0.5 * std::numbers::pi * u), s = std::sin(0.5 * std::numbers::pi * u);

@@ -29,7 +29,8 @@ FlowSolver::FlowSolver(const Grid& g, FluidProperties props)
       phi_(g, g.ny),
       rhs_p_(g, g.ny),
       adv_work_(g),
-      u_ext_(g) {
+      u_ext_(g),
+      zero_plane_(g.plane(), 0.0) {
   if (implicit_base()) {
     shear_u_ = std::make_unique<ShearHelmholtz>(g, Loc::Centre, props.U_top);
     shear_v_ = std::make_unique<ShearHelmholtz>(g, Loc::YFace, props.U_top);
@@ -116,8 +117,8 @@ void FlowSolver::step(double dt, const Velocity& f, PlaneRange f_planes) {
 }
 
 // rhs = a uⁿ − ρ[(1 + r/2)Nⁿ − (r/2)Nⁿ⁻¹] + visc + f, component by component; f is read only on
-// the planes f_planes (zero elsewhere, so those entries are the same without it). The uniform-μ
-// step builds its right-hand side in predictor_rhs instead.
+// the planes f_planes (zero elsewhere). The uniform-μ step builds its right-hand side in
+// predictor_rhs instead.
 void FlowSolver::assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f,
                               PlaneRange f_planes) {
   const double rho = props_.rho, c1 = 1.0 + 0.5 * r, c0 = -0.5 * r;
@@ -129,18 +130,16 @@ void FlowSolver::assemble_rhs(double a, double r, const Velocity& visc, const Ve
   Field* R[3] = {&rhs_.u, &rhs_.v, &rhs_.w};
   const std::size_t pl = g_.plane();
   for (int c = 0; c < 3; ++c) {
-    const double *x = q[c]->data.data(), *nn = N[c]->data.data(), *np = Np[c]->data.data(),
-                 *fc = F[c]->data.data(), *vc = V[c]->data.data();
-    double* rc = R[c]->data.data();
 #pragma omp parallel for schedule(static)
     for (int j = 0; j < q[c]->planes; ++j) {
-      const std::size_t m0 = pl * j, m1 = m0 + pl;
-      if (f_planes.contains(j)) {
-        for (std::size_t m = m0; m < m1; ++m)
-          rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m] + fc[m];
-      } else {
-        for (std::size_t m = m0; m < m1; ++m) rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m];
-      }
+      const std::size_t o = pl * j;
+      const double *x = &q[c]->data[o], *nn = &N[c]->data[o], *np = &Np[c]->data[o],
+                   *vc = &V[c]->data[o];
+      // Outside f_planes a plane of zeros stands in for f: the same sums, without reading f.
+      const double* fc = f_planes.contains(j) ? &F[c]->data[o] : zero_plane_.data();
+      double* rc = &R[c]->data[o];
+      for (std::size_t m = 0; m < pl; ++m)
+        rc[m] = a * x[m] - rho * (c1 * nn[m] + c0 * np[m]) + vc[m] + fc[m];
     }
   }
 }

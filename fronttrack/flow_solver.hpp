@@ -35,6 +35,7 @@
 // The rotational pressure update uses the local cell-centre μⁿ⁺¹, pⁿ⁺¹ = pⁿ + φ − (μ/2)∇·u*
 // (exact for uniform μ, a consistent O(Δt) pressure correction otherwise).
 #include <memory>
+#include <vector>
 
 #include "fft_solver.hpp"
 #include "grid.hpp"
@@ -102,6 +103,7 @@ class FlowSolver {
   double viscous_tol_ = 1e-9;
   ViscousScheme scheme_ = ViscousScheme::SemiImplicit;
   Velocity u_ext_;  // ũ (SemiImplicit)
+  std::vector<double> zero_plane_;  // f outside its planes (assemble_rhs)
   std::unique_ptr<ViscousSolve> viscous_solve_;
   std::unique_ptr<StressDivergence> stress_div_;
   void assemble_rhs(double a, double r, const Velocity& visc, const Velocity& f, PlaneRange f_planes);

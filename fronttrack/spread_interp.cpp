@@ -168,11 +168,11 @@ Stencil1D placed(const double* w, int base, int lo, int hi, int first, int W) {
 double fold_at_walls(Stencil1D& st, int W, int ny, Loc loc, Bc bc) {
   const int first = loc == Loc::YFace ? 1 : 0;  // the lowest plane that is not a ghost or a wall
   if (st.i0 >= first && st.i0 + W - 1 <= ny - 1) {
-    // Both end weights nonzero (the common case): the general placement below returns st.
-    if (st.w[0] != 0.0 && st.w[W - 1] != 0.0) return 0.0;
     // Nothing folds. The same stencil as the general path below: its weights from the first
     // nonzero one to the last, placed with the same first index, so that the node falls in the
-    // same y bucket of the spreading order.
+    // same y bucket of the spreading order. With both end weights nonzero (the common case)
+    // that is st itself.
+    if (st.w[0] != 0.0 && st.w[W - 1] != 0.0) return 0.0;
     int lo = W, hi = -1;
     for (int m = 0; m < W; ++m)
       if (st.w[m] != 0.0) {

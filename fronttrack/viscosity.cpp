@@ -169,9 +169,8 @@ void StressDivergence::apply(const Viscosity& mu, const Velocity& u, Velocity& o
   const int nt = omp_get_max_threads();
   if (static_cast<int>(threads_.size()) < nt) {
     threads_.resize(nt);
-    for (Planes& t : threads_)
-      for (auto* v : {&t.txx, &t.tyy, &t.tzz, &t.txy, &t.tyz, &t.txz}) v->resize(2 * pl);
     for (Planes& t : threads_) {
+      for (auto* v : {&t.txx, &t.tyy, &t.tzz, &t.txy, &t.tyz, &t.txz}) v->resize(2 * pl);
       t.gu.resize(nx);
       t.gw.resize(nx);
     }

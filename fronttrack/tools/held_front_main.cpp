@@ -4,7 +4,11 @@
 //   ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...]
 // writes OUTPREFIX_tri.txt (triangles, node indices), OUTPREFIX_t0.txt (the reference mesh: the
 // undeformed sphere) and OUTPREFIX_t<T>.txt (x y z per node, unwrapped: the front's own
-// coordinates). A diagnostic tool: no diagnostics.h5, no checkpoint, no steadiness test.
+// coordinates; T as given, %g-style). Times must be positive and increasing. Exit 2 for bad
+// arguments or a bad case file, 1 for a failure during the run. A diagnostic tool: no
+// diagnostics.h5, no checkpoint, no steadiness test.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -24,24 +28,31 @@ void write_points(const std::string& name, const Points& X) {
   std::fclose(f);
 }
 
-}  // namespace
+// A positive time, written in full (no trailing characters), else an error naming it.
+double parse_time(const std::string& a) {
+  std::size_t used = 0;
+  double t = 0.0;
+  try {
+    t = std::stod(a, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != a.size() || !(t > 0.0) || !std::isfinite(t))
+    throw std::invalid_argument("times must be positive numbers, got '" + a + "'");
+  return t;
+}
 
-int main(int argc, char** argv) try {
-  if (argc < 4) {
-    std::fprintf(stderr, "usage: ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...]\n");
-    return 2;
-  }
-  std::vector<double> times;
-  std::vector<std::string> sets;
-  for (int i = 3; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--set" && i + 1 < argc) sets.push_back(argv[++i]);
-    else times.push_back(std::stod(a));
-  }
-  Case c = load_case(argv[1], sets);
+// The file suffix of a time: its shortest form (t20, t2.5), so that no two times share a file.
+std::string time_tag(double T) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", T);
+  return buf;
+}
+
+// Holds the capsule and writes the triangles, the reference nodes and the nodes at each time.
+int run(const Case& c, const std::string& prefix, const std::vector<double>& times) {
   ft::FrontSolver s(c);
   s.hold_height(true);
-  const std::string prefix = argv[2];
   {
     FILE* f = std::fopen((prefix + "_tri.txt").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + prefix + "_tri.txt");
@@ -51,12 +62,45 @@ int main(int argc, char** argv) try {
   write_points(prefix + "_t0.txt", s.X);
   for (double T : times) {
     while (s.t < T - 1e-9 * T) s.step(std::min(s.automatic_dt(), T - s.t));
-    write_points(prefix + "_t" + std::to_string(static_cast<long>(T)) + ".txt", s.X);
-    std::printf("t = %g: %s_t%ld.txt\n", s.t, prefix.c_str(), static_cast<long>(T));
+    const std::string name = prefix + "_t" + time_tag(T) + ".txt";
+    write_points(name, s.X);
+    std::printf("t = %g: %s\n", s.t, name.c_str());
     std::fflush(stdout);
   }
   return 0;
-} catch (const std::exception& e) {
-  std::fprintf(stderr, "ft_held_front: %s\n", e.what());
-  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* usage = "usage: ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...]";
+  std::vector<double> times;
+  std::vector<std::string> sets;
+  Case c;
+  try {
+    if (argc < 4) throw std::invalid_argument(usage);
+    for (int i = 3; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a == "--set") {
+        if (i + 1 >= argc) throw std::invalid_argument("--set needs TABLE.KEY=V");
+        sets.push_back(argv[++i]);
+      } else {
+        times.push_back(parse_time(a));
+        if (times.size() > 1 && !(times.back() > times[times.size() - 2]))
+          throw std::invalid_argument("times must increase, got " + a + " after " +
+                                      time_tag(times[times.size() - 2]));
+      }
+    }
+    if (times.empty()) throw std::invalid_argument("no output time given");
+    c = load_case(argv[1], sets);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ft_held_front: %s\n", e.what());
+    return 2;
+  }
+  try {
+    return run(c, argv[2], times);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ft_held_front: %s\n", e.what());
+    return 1;
+  }
 }

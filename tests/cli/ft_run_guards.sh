@@ -148,5 +148,21 @@ v = d["volume"][:]
 sys.exit(0 if len(v) and np.all(np.isfinite(v)) and np.all(abs(v / v[0] - 1) <= 0.10) else 1)
 PY
 
+# ft_held_front (the diagnostic tool beside ftcapsule): bad arguments exit 2 with one line, and
+# no two output times share a file.
+ftbin=$bin
+bin=$(dirname "$ftbin")/ft_held_front
+expect 2 "positive numbers" "$tmp/case.toml" "$tmp/h" abc
+expect 2 "times must increase" "$tmp/case.toml" "$tmp/h" 0.05 0.02
+expect 2 "needs TABLE.KEY=V" "$tmp/case.toml" "$tmp/h" 0.05 --set
+expect 2 "capillary" "$tmp/case.toml" "$tmp/h" 0.05 --set particle.capillary=-1
+expect 0 "" "$tmp/case.toml" "$tmp/h" 0.02 0.05
+if [ -s "$tmp/h_t0.02.txt" ] && [ -s "$tmp/h_t0.05.txt" ] && [ -s "$tmp/h_t0.txt" ]; then
+  ok "ft_held_front writes one file per time"
+else
+  bad "ft_held_front output files: $(ls "$tmp" | grep '^h_' | tr '\n' ' ')"
+fi
+bin=$ftbin
+
 [ $fail -eq 0 ] && echo "ft run guards: all passed"
 exit $fail
