@@ -3,8 +3,10 @@
 // given times, for the membrane's state under a long hold (validation/ft/membrane_state.py):
 //   ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...]
 // writes OUTPREFIX_tri.txt (triangles, node indices), OUTPREFIX_t0.txt (the reference mesh: the
-// undeformed sphere) and OUTPREFIX_t<T>.txt (x y z per node, unwrapped: the front's own
-// coordinates; T as given, %g-style). Times must be positive and increasing. Exit 2 for bad
+// undeformed sphere), OUTPREFIX_t<T>.txt (x y z per node, unwrapped: the front's own
+// coordinates; T as given, %g-style) and OUTPREFIX_t<T>_u.txt (the fluid velocity interpolated
+// at the nodes, ux uy uz, as FrontSolver::sample_state gives it: for the comparison with the
+// BEM's velocity of the same shape, bem_shape_velocity). Times must be positive and increasing. Exit 2 for bad
 // arguments or a bad case file, 1 for a failure during the run. A diagnostic tool: no
 // diagnostics.h5, no checkpoint, no steadiness test.
 #include <algorithm>
@@ -64,6 +66,9 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
     while (s.t < T - 1e-9 * T) s.step(std::min(s.automatic_dt(), T - s.t));
     const std::string name = prefix + "_t" + time_tag(T) + ".txt";
     write_points(name, s.X);
+    Points F, U;
+    s.sample_state(F, U);
+    write_points(prefix + "_t" + time_tag(T) + "_u.txt", U);
     std::printf("t = %g: %s\n", s.t, name.c_str());
     std::fflush(stdout);
   }
