@@ -1,22 +1,32 @@
 // ft_held_front: holds a capsule at its case's h0 as `ftcapsule run` does in quasi-steady mode
 // (FrontSolver::hold_height, the automatic step) and writes the front's node positions at the
 // given times, for the membrane's state under a long hold (validation/ft/membrane_state.py):
-//   ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...]
+//   ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...] [--slip-correction]
 // writes OUTPREFIX_tri.txt (triangles, node indices), OUTPREFIX_t0.txt (the reference mesh: the
 // undeformed sphere), OUTPREFIX_t<T>.txt (x y z per node, unwrapped: the front's own
 // coordinates; T as given, %g-style) and OUTPREFIX_t<T>_u.txt (the fluid velocity interpolated
 // at the nodes, ux uy uz, as FrontSolver::sample_state gives it: for the comparison with the
-// BEM's velocity of the same shape, bem_shape_velocity). Times must be positive and increasing. Exit 2 for bad
+// BEM's velocity of the same shape, bem_shape_velocity), and one line per time in
+// OUTPREFIX_diag.txt: t D phi S_mem (9, row-major) v_lat v_slip area volume (diagnostics/sample.hpp;
+// v_lat the centroid velocity of the fluid, which the hold removes from the front). Times must be positive and increasing. Exit 2 for bad
 // arguments or a bad case file, 1 for a failure during the run. A diagnostic tool: no
 // diagnostics.h5, no checkpoint, no steadiness test.
+//   --slip-correction  an experiment, not the solver's method: after every step each node moves
+//     by Δt c ⟨f_t⟩_Δ (slip_correction.hpp: the slip of the regularised membrane against its own
+//     tangential load, added back; operator-split, first order in time). F is taken at the
+//     step's end positions.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "delta_kernel.hpp"
+#include "diagnostics/sample.hpp"
 #include "front_solver.hpp"
+#include "slip_correction.hpp"
 #include "io/case_file.hpp"
 
 using namespace caps;
@@ -52,9 +62,19 @@ std::string time_tag(double T) {
 }
 
 // Holds the capsule and writes the triangles, the reference nodes and the nodes at each time.
-int run(const Case& c, const std::string& prefix, const std::vector<double>& times) {
+int run(const Case& c, const std::string& prefix, const std::vector<double>& times, bool slip) {
   ft::FrontSolver s(c);
   s.hold_height(true);
+  std::unique_ptr<ft::SlipCorrection> corr;
+  if (slip) {
+    const ft::Grid& g = s.flow().grid();
+    if (std::abs(g.dx() - g.dy()) > 1e-12 * g.dx() || std::abs(g.dx() - g.dz()) > 1e-12 * g.dx())
+      throw std::invalid_argument("--slip-correction needs cubic cells");
+    corr = std::make_unique<ft::SlipCorrection>(s.X, s.mesh().tri, g.dx(), s.flow().properties().mu,
+                                                ft::kernel_of(c.fronttrack.kernel));
+    std::printf("slip correction: c = %.5g a (%.4f Δ)\n", corr->coefficient(), corr->coefficient() / g.dx());
+  }
+  Points Fc, Uc, dX;
   {
     FILE* f = std::fopen((prefix + "_tri.txt").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + prefix + "_tri.txt");
@@ -62,25 +82,46 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
     std::fclose(f);
   }
   write_points(prefix + "_t0.txt", s.X);
+  FILE* diag = std::fopen((prefix + "_diag.txt").c_str(), "w");
+  if (!diag) throw std::runtime_error("cannot write " + prefix + "_diag.txt");
+  std::fprintf(diag, "# t D phi S11 S12 S13 S21 S22 S23 S31 S32 S33 v_lat v_slip area volume\n");
   for (double T : times) {
-    while (s.t < T - 1e-9 * T) s.step(std::min(s.automatic_dt(), T - s.t));
+    while (s.t < T - 1e-9 * T) {
+      const double dt = std::min(s.automatic_dt(), T - s.t);
+      s.step(dt);
+      if (corr) {
+        s.sample_state(Fc, Uc);
+        dX.assign(s.X.size(), Vec3::Zero());
+        corr->add(s.X, Fc, dX);
+        for (std::size_t n = 0; n < s.X.size(); ++n) s.X[n] += dt * dX[n];
+      }
+    }
     const std::string name = prefix + "_t" + time_tag(T) + ".txt";
     write_points(name, s.X);
     Points F, U;
     s.sample_state(F, U);
     write_points(prefix + "_t" + time_tag(T) + "_u.txt", U);
+    const DiagnosticsSample d = make_sample(s.t, s.mesh(), s.X, F, U, s.particle().viscosity_ratio(), c.flow.shear_rate);
+    std::fprintf(diag, "%.10g %.10g %.10g", s.t, d.D, d.phi);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) std::fprintf(diag, " %.10g", d.S_mem(i, j));
+    std::fprintf(diag, " %.10g %.10g %.10g %.10g\n", d.vy, d.v_slip, d.area, d.volume);
+    std::fflush(diag);
     std::printf("t = %g: %s\n", s.t, name.c_str());
     std::fflush(stdout);
   }
+  std::fclose(diag);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const char* usage = "usage: ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...]";
+  const char* usage =
+      "usage: ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...] [--slip-correction]";
   std::vector<double> times;
   std::vector<std::string> sets;
+  bool slip = false;
   Case c;
   try {
     if (argc < 4) throw std::invalid_argument(usage);
@@ -89,6 +130,8 @@ int main(int argc, char** argv) {
       if (a == "--set") {
         if (i + 1 >= argc) throw std::invalid_argument("--set needs TABLE.KEY=V");
         sets.push_back(argv[++i]);
+      } else if (a == "--slip-correction") {
+        slip = true;
       } else {
         times.push_back(parse_time(a));
         if (times.size() > 1 && !(times.back() > times[times.size() - 2]))
@@ -103,7 +146,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return run(c, argv[2], times);
+    return run(c, argv[2], times, slip);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ft_held_front: %s\n", e.what());
     return 1;
