@@ -99,5 +99,31 @@ PY
     bad "continuation=$cont: 1 and 2 threads differ"
 done
 
+# bem_shape_velocity (the diagnostic tool beside bemcapsule): bad arguments and a positions
+# file that does not fit the mesh exit 2 with one line; the case's own sphere gives one line of
+# six numbers per node.
+bembin=$bin
+bin=$(dirname "$bembin")/bem_shape_velocity
+"$bembin" run "$tmp/case.toml" --out "$tmp/sv_ref" --quiet --set run.mode=transient --set run.t_end=0.05 \
+  --set run.snapshot_interval=0.05 >/dev/null 2>&1
+"$py" - "$tmp/sv_ref/snapshots.h5" "$tmp/sphere.txt" <<'PY' || bad "bem_shape_velocity: no reference sphere"
+import h5py, sys, numpy as np
+f = h5py.File(sys.argv[1], "r")
+np.savetxt(sys.argv[2], f[sorted(k for k in f if k.startswith("step_"))[0]]["x"][:])
+PY
+head -n 5 "$tmp/sphere.txt" > "$tmp/short.txt"
+expect 2 "usage" "$tmp/case.toml"
+expect 2 "unexpected argument" "$tmp/case.toml" "$tmp/sphere.txt" "$tmp/sv.txt" --bogus
+expect 2 "nodes, the case's mesh has" "$tmp/case.toml" "$tmp/short.txt" "$tmp/sv.txt"
+expect 2 "cannot read" "$tmp/case.toml" "$tmp/none.txt" "$tmp/sv.txt"
+expect 0 "" "$tmp/case.toml" "$tmp/sphere.txt" "$tmp/sv.txt"
+if [ "$(wc -l < "$tmp/sv.txt")" -eq "$(wc -l < "$tmp/sphere.txt")" ] &&
+   awk 'NF != 6 { exit 1 }' "$tmp/sv.txt"; then
+  ok "bem_shape_velocity writes one line of six numbers per node"
+else
+  bad "bem_shape_velocity output: $(wc -l < "$tmp/sv.txt") lines"
+fi
+bin=$bembin
+
 [ $fail -eq 0 ] && echo "bem run guards: all passed"
 exit $fail

@@ -162,6 +162,20 @@ if [ -s "$tmp/h_t0.02.txt" ] && [ -s "$tmp/h_t0.05.txt" ] && [ -s "$tmp/h_t0.txt
 else
   bad "ft_held_front output files: $(ls "$tmp" | grep '^h_' | tr '\n' ' ')"
 fi
+# Per time also the interpolated velocities (one line per node) and one diagnostics line; the
+# slip correction runs and moves the front (a different front from the same start).
+if [ "$(wc -l < "$tmp/h_t0.05_u.txt")" -eq "$(wc -l < "$tmp/h_t0.txt")" ] &&
+   [ "$(grep -vc '^#' "$tmp/h_diag.txt")" -eq 2 ] && awk '!/^#/ && NF != 16 { exit 1 }' "$tmp/h_diag.txt"; then
+  ok "ft_held_front writes velocities and diagnostics per time"
+else
+  bad "ft_held_front velocity or diagnostics files"
+fi
+expect 0 "" "$tmp/case.toml" "$tmp/hs" 0.02 0.05 --slip-correction
+if [ -s "$tmp/hs_t0.05.txt" ] && ! cmp -s "$tmp/hs_t0.05.txt" "$tmp/h_t0.05.txt"; then
+  ok "ft_held_front --slip-correction moves the front"
+else
+  bad "ft_held_front --slip-correction: no output or the uncorrected front"
+fi
 bin=$ftbin
 
 [ $fail -eq 0 ] && echo "ft run guards: all passed"

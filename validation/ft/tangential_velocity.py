@@ -8,9 +8,9 @@ and the fluid velocity interpolated there, PREFIX_t<T>_u.txt). For each T the BE
 same shape, with the same membrane law and mesh, comes from `bem_shape_velocity CASE ...` (the
 --set options are passed to it: give it the FT run's particle keys). Per time it prints:
 
-  |δu|/|u_t|   rms of δu = u_FT − u_BEM over rms of the BEM's tangential velocity relative to its
+  δu/u_t       rms of δu = u_FT − u_BEM over rms of the BEM's tangential velocity relative to its
                mean (area-weighted nodes)
-  T, ω         the rigid part of δu (least squares δu ≈ T + ω × (x − x_c) − c f_t)
+  T, ω         the magnitudes of the rigid part of δu (least squares δu ≈ T + ω × (x − x_c) − c f_t)
   c/Δ          the fitted coefficient of the membrane's own tangential load f_t = F_t / A_node
                (force per area on the fluid, μ = 1), in units of the grid spacing Δ
   c_sheet/Δ    the same coefficient for a flat sheet aligned with the grid (no fit): the regularised
@@ -20,10 +20,9 @@ same shape, with the same membrane law and mesh, comes from `bem_shape_velocity 
   R²           share of the tangential variance of δu (rigid part removed) that −c f_t explains
   c_s/Δ, c_r/Δ the same fit with f_t split into its part smooth on the grid scale, a Gaussian average
                of width Δ over the surface's nodes (area-weighted), and the rest (the mesh-scale
-               part): R²_sr the variance explained by the two
-  rate FT/BEM  area-weighted mean of d ln A/dt over the triangles in compression (J < 1) and in
-               extension (J > 1), from each velocity field: whether the FT velocity compresses
-               what is compressed
+               part): R²_sr the variance explained by the two; f_r/f_t the rms of the mesh-scale
+               part over that of f_t
+  frac. J<1    the fraction of triangles whose area shrank (J < 1)
 
 Python 3 with numpy.
 """
@@ -116,15 +115,8 @@ def smooth(X, A, V, sigma, chunk=512):
     return out
 
 
-def area_rate(tri, X, U, tri_n, area):
-    a, b, c = (X[tri[:, i]] for i in range(3))
-    va, vb, vc = (U[tri[:, i]] for i in range(3))
-    d = np.cross(vb - va, c - a) + np.cross(b - a, vc - va)
-    return 0.5 * np.einsum("ij,ij->i", tri_n, d) / area
-
-
 def analyse(tri, X0, X, u_ft, u_bem, F, spacing):
-    area, tri_n, A, n = geometry(tri, X)
+    _, _, A, n = geometry(tri, X)
     w = A / A.sum()
     xc = w @ X
     f = F / A[:, None]
@@ -165,14 +157,10 @@ def analyse(tri, X0, X, u_ft, u_bem, F, spacing):
     from membrane_roughness import stretches  # noqa: E402
     l1, l2 = stretches(X0, X, tri)
     J = l1 * l2
-    out = {"|δu|/|u_t|": math.sqrt(w @ np.einsum("ij,ij->i", du, du)) / scale,
-           "|T|": float(np.linalg.norm(coef[:3])), "|ω|": float(np.linalg.norm(coef[3:6])),
+    out = {"δu/u_t": math.sqrt(w @ np.einsum("ij,ij->i", du, du)) / scale,
+           "T": float(np.linalg.norm(coef[:3])), "ω": float(np.linalg.norm(coef[3:6])),
            "c/Δ": coef[6] / spacing, "R²": r2, "c_s/Δ": coef2[6] / spacing, "c_r/Δ": coef2[7] / spacing,
-           "R²_sr": r2sr, "|f_r|/|f_t|": math.sqrt((w @ (fr * fr).sum(axis=1)) / (w @ (ft * ft).sum(axis=1)))}
-    for label, sel in (("J<1", J < 1.0), ("J>1", J > 1.0)):
-        wa = area[sel] / area[sel].sum() if sel.any() else None
-        for name, U in (("FT", u_ft), ("BEM", u_bem)):
-            out[f"rate {name} {label}"] = float(wa @ area_rate(tri, X, U, tri_n, area)[sel]) if wa is not None else float("nan")
+           "R²_sr": r2sr, "f_r/f_t": math.sqrt((w @ (fr * fr).sum(axis=1)) / (w @ (ft * ft).sum(axis=1)))}
     out["frac. J<1"] = float(np.mean(J < 1.0))
     return out
 
