@@ -1,16 +1,18 @@
 // ft_held_front: holds a capsule at its case's h0 as `ftcapsule run` does in quasi-steady mode
-// (FrontSolver::hold_height, the automatic step) and writes the front's node positions at the
-// given times, for the membrane's state under a long hold (validation/ft/membrane_state.py):
+// (FrontSolver::hold_height, the automatic step) and writes the front at given times:
 //   ft_held_front CASE.toml OUTPREFIX T1 [T2 ...] [--set TABLE.KEY=V ...] [--slip-correction]
-// writes OUTPREFIX_tri.txt (triangles, node indices), OUTPREFIX_t0.txt (the reference mesh: the
-// undeformed sphere), OUTPREFIX_t<T>.txt (x y z per node, unwrapped: the front's own
-// coordinates; T as given, %g-style) and OUTPREFIX_t<T>_u.txt (the fluid velocity interpolated
-// at the nodes, ux uy uz, as FrontSolver::sample_state gives it: for the comparison with the
-// BEM's velocity of the same shape, bem_shape_velocity), and one line per time in
-// OUTPREFIX_diag.txt: t D phi S_mem (9, row-major) v_lat v_slip area volume (diagnostics/sample.hpp;
-// v_lat the centroid velocity of the fluid, which the hold removes from the front). Times must be positive and increasing. Exit 2 for bad
-// arguments or a bad case file, 1 for a failure during the run. A diagnostic tool: no
-// diagnostics.h5, no checkpoint, no steadiness test.
+// OUTPREFIX_tri.txt      triangles (node indices)
+// OUTPREFIX_t0.txt       the reference mesh (the undeformed sphere)
+// OUTPREFIX_t<T>.txt     x y z per node at T (unwrapped: the front's own coordinates; T as given,
+//                        %g-style), for validation/ft/membrane_state.py
+// OUTPREFIX_t<T>_u.txt   the fluid velocity interpolated at the nodes (FrontSolver::sample_state),
+//                        for the comparison with the BEM's of the same shape (bem_shape_velocity)
+// OUTPREFIX_diag.txt     a header line with the kernel, Δ (= dx) and the sheet slip c of
+//                        slip_correction.hpp (S1), then per T: t D phi S_mem (9, row-major) v_lat
+//                        v_slip area volume (diagnostics/sample.hpp; v_lat the centroid velocity of
+//                        the fluid, which the hold removes from the front)
+// Times must be positive and increasing. Exit 2 for bad arguments or a bad case file, 1 for a
+// failure during the run. A diagnostic tool: no diagnostics.h5, no checkpoint, no steadiness test.
 //   --slip-correction  an experiment, not the solver's method: after every step each node moves
 //     by Δt c ⟨f_t⟩_Δ (slip_correction.hpp: the slip of the regularised membrane against its own
 //     tangential load, added back; operator-split, first order in time). F is taken at the
@@ -84,6 +86,13 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
   write_points(prefix + "_t0.txt", s.X);
   FILE* diag = std::fopen((prefix + "_diag.txt").c_str(), "w");
   if (!diag) throw std::runtime_error("cannot write " + prefix + "_diag.txt");
+  {
+    // The transfer's own numbers, for the comparison scripts: Δ and the sheet slip c of (S1).
+    const ft::Grid& g = s.flow().grid();
+    const ft::Kernel k = ft::kernel_of(c.fronttrack.kernel);
+    std::fprintf(diag, "# kernel %s spacing %.17g c_sheet %.17g\n", c.fronttrack.kernel.c_str(), g.dx(),
+                 g.dx() * ft::sheet_slip_mean(k) / (2.0 * s.flow().properties().mu));
+  }
   std::fprintf(diag, "# t D phi S11 S12 S13 S21 S22 S23 S31 S32 S33 v_lat v_slip area volume\n");
   for (double T : times) {
     while (s.t < T - 1e-9 * T) {

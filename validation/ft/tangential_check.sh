@@ -18,10 +18,10 @@ held() {  # PREFIX EPS H CELLS LEVEL KERNEL TIMES...
     --set particle.mesh_level=$l --set "fronttrack.cells=[$n, $n, $((n / 2))]" --set particle.h0=$h \
     --set fronttrack.kernel=\"$k\" --set run.threads=1 > "$out/$p.log"
 }
-table() {  # TITLE PREFIX EPS H LEVEL KERNEL SPACING TIMES...
-  local title=$1 p=$2 e=$3 h=$4 l=$5 k=$6 d=$7; shift 7
+table() {  # TITLE PREFIX EPS H LEVEL TIMES... (the kernel and Δ come from the run's header)
+  local title=$1 p=$2 e=$3 h=$4 l=$5; shift 5
   printf '### %s\n\n' "$title"
-  /usr/bin/python3 validation/ft/tangential_velocity.py $C "$out/$p" "$@" --kernel $k --spacing $d \
+  /usr/bin/python3 validation/ft/tangential_velocity.py $C "$out/$p" "$@" \
     --bem "$b/bem/bem_shape_velocity" --set particle.capillary=$e --set particle.h0=$h --set particle.mesh_level=$l
   echo
 }
@@ -37,11 +37,11 @@ held e06_m5 0.6 1.5 64 5 peskin4 1 2 5 & held e01 0.1 2 64 4 peskin4 0.5 1 2 & w
   echo "(\`validation/ft/tangential_velocity.py\`, whose docstring defines the columns; c_sheet: the flat-sheet slip"
   echo "(S1) of \`fronttrack/slip_correction.hpp\`, no fit)."
   echo
-  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, roma3" e06_roma3 0.6 1.5 4 roma3 0.15625 0.5 1
-  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, peskin4" e06_peskin4 0.6 1.5 4 peskin4 0.15625 0.5 1 2 5 10 20
-  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, bao6" e06_bao6 0.6 1.5 4 bao6 0.15625 0.5 1
-  table "ε = 0.6, h/a = 1.5, Δ = a/9.6, peskin4" e06_g96 0.6 1.5 4 peskin4 0.1041667 1 2 5
-  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, peskin4, 10242 nodes" e06_m5 0.6 1.5 5 peskin4 0.15625 1 2 5
-  table "ε = 0.1, h/a = 2, Δ = a/6.4, peskin4" e01 0.1 2 4 peskin4 0.15625 0.5 1 2
+  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, roma3" e06_roma3 0.6 1.5 4 0.5 1
+  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, peskin4" e06_peskin4 0.6 1.5 4 0.5 1 2 5 10 20
+  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, bao6" e06_bao6 0.6 1.5 4 0.5 1
+  table "ε = 0.6, h/a = 1.5, Δ = a/9.6, peskin4" e06_g96 0.6 1.5 4 1 2 5
+  table "ε = 0.6, h/a = 1.5, Δ = a/6.4, peskin4, 10242 nodes" e06_m5 0.6 1.5 5 1 2 5
+  table "ε = 0.1, h/a = 2, Δ = a/6.4, peskin4" e01 0.1 2 4 0.5 1 2
 } > "$out/tangential_velocity.md"
 echo "tangential_check.sh: wrote $out/tangential_velocity.md"

@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """The front tracking's membrane velocity against the BEM's on the same shape.
 
-usage: tangential_velocity.py CASE.toml PREFIX T [T ...] [--kernel K] [--spacing D] [--bem BIN] [--set TABLE.KEY=V ...]
+usage: tangential_velocity.py CASE.toml PREFIX T [T ...] [--bem BIN] [--set TABLE.KEY=V ...]
 
 PREFIX is the output of `ft_held_front CASE PREFIX T...` (the held front's nodes, PREFIX_t<T>.txt,
-and the fluid velocity interpolated there, PREFIX_t<T>_u.txt). For each T the BEM velocity of the
+the fluid velocity interpolated there, PREFIX_t<T>_u.txt, and in PREFIX_diag.txt's header the
+kernel, the grid spacing Δ and the sheet slip c_sheet of fronttrack/slip_correction.hpp). For each T the BEM velocity of the
 same shape, with the same membrane law and mesh, comes from `bem_shape_velocity CASE ...` (the
 --set options are passed to it: give it the FT run's particle keys). Per time it prints:
 
@@ -13,10 +14,8 @@ same shape, with the same membrane law and mesh, comes from `bem_shape_velocity 
   T, ω         the magnitudes of the rigid part of δu (least squares δu ≈ T + ω × (x − x_c) − c f_t)
   c/Δ          the fitted coefficient of the membrane's own tangential load f_t = F_t / A_node
                (force per area on the fluid, μ = 1), in units of the grid spacing Δ
-  c_sheet/Δ    the same coefficient for a flat sheet aligned with the grid (no fit): the regularised
-               delta spreads f over the kernel and reads the velocity back through it, and the
-               discrete Stokes velocity of the smeared sheet, −(f/2μ)|y − y'|, averaged over both
-               kernels gives δu_t = −(Δ/2μ) Σ_ij w_i w_j |i − j| f_t, averaged over the sheet's offset
+  c_sheet/Δ    the same coefficient for a flat sheet aligned with the grid (no fit; (S1) of
+               fronttrack/slip_correction.hpp, as ft_held_front writes it)
   R²           share of the tangential variance of δu (rigid part removed) that −c f_t explains
   c_s/Δ, c_r/Δ the same fit with f_t split into its part smooth on the grid scale, a Gaussian average
                of width Δ over the surface's nodes (area-weighted), and the rest (the mesh-scale
@@ -34,55 +33,6 @@ import sys
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def kernel_weights(name, u):
-    """Weights of the grid points around a position with offset u ∈ [0, 1) (delta_kernel.hpp)."""
-    def peskin4(r):
-        a = abs(r)
-        if a >= 2.0:
-            return 0.0
-        if a <= 1.0:
-            return (3.0 - 2.0 * a + math.sqrt(1.0 + 4.0 * a - 4.0 * a * a)) / 8.0
-        return (5.0 - 2.0 * a - math.sqrt(max(0.0, -7.0 + 12.0 * a - 4.0 * a * a))) / 8.0
-
-    def roma3(r):
-        a = abs(r)
-        if a >= 1.5:
-            return 0.0
-        if a <= 0.5:
-            return (1.0 + math.sqrt(1.0 - 3.0 * a * a)) / 3.0
-        return (5.0 - 3.0 * a - math.sqrt(max(0.0, 1.0 - 3.0 * (1.0 - a) ** 2))) / 6.0
-
-    def cosine4(r):
-        a = abs(r)
-        return 0.25 * (1.0 + math.cos(0.5 * math.pi * a)) if a < 2.0 else 0.0
-
-    if name == "bao6":
-        K = 59.0 / 60.0 - math.sqrt(29.0) / 20.0
-        r, r2, r3 = u, u * u, u ** 3
-        beta = 9.0 / 4.0 - 1.5 * (K + r2) + (22.0 / 3.0 - 7.0 * K) * r - (7.0 / 3.0) * r3
-        gamma = 0.25 * ((161.0 / 36.0 - (59.0 / 6.0) * K + 5.0 * K * K) * 0.5 * r2
-                        + (-109.0 / 24.0 + 5.0 * K) / 3.0 * r2 * r2 + (5.0 / 18.0) * r3 * r3)
-        pm3 = (-beta + math.sqrt(max(0.0, beta * beta - 112.0 * gamma))) / 56.0
-        pm2 = -3.0 * pm3 - 1.0 / 16.0 + (K + r2) / 8.0 + (3.0 * K - 1.0) * r / 12.0 + r3 / 12.0
-        pm1 = 2.0 * pm3 + 0.25 + (4.0 - 3.0 * K) * r / 6.0 - r3 / 6.0
-        p0 = 2.0 * pm3 + 5.0 / 8.0 - 0.25 * (K + r2)
-        pp1 = -3.0 * pm3 + 0.25 - (4.0 - 3.0 * K) * r / 6.0 + r3 / 6.0
-        pp2 = pm3 - 1.0 / 16.0 + (K + r2) / 8.0 - (3.0 * K - 1.0) * r / 12.0 - r3 / 12.0
-        return np.array([pp2, pp1, p0, pm1, pm2, pm3])
-    phi = {"peskin4": peskin4, "roma3": roma3, "cosine4": cosine4}[name]
-    return np.array([phi(u + 3 - m) for m in range(7)])  # points ⌊ξ⌋ − 3 … ⌊ξ⌋ + 3
-
-
-def sheet_coefficient(name, samples=256):
-    """Σ_ij w_i w_j |i − j|, averaged over the offset: δu_t = −(Δ/2μ) × this × f_t."""
-    s = 0.0
-    for q in range(samples):
-        w = kernel_weights(name, (q + 0.5) / samples)
-        idx = np.arange(len(w))
-        s += float(w @ np.abs(idx[:, None] - idx[None, :]) @ w)
-    return s / samples
 
 
 def read(name, cols):
@@ -165,38 +115,43 @@ def analyse(tri, X0, X, u_ft, u_bem, F, spacing):
     return out
 
 
+def transfer(prefix):
+    """Kernel, Δ and c_sheet from the header of ft_held_front's PREFIX_diag.txt."""
+    try:
+        with open(prefix + "_diag.txt") as f:
+            w = f.readline().split()
+        if w[:2] != ["#", "kernel"] or w[3] != "spacing" or w[5] != "c_sheet":
+            raise ValueError
+        return w[2], float(w[4]), float(w[6])
+    except (OSError, ValueError, IndexError):
+        sys.exit(f"tangential_velocity.py: {prefix}_diag.txt has no ft_held_front header (kernel, spacing, c_sheet)")
+
+
 def main(argv):
     sys.path.insert(0, HERE)
-    kernel, spacing, bem, sets, pos = "peskin4", None, None, [], []
+    bem, sets, pos = None, [], []
     i = 0
     while i < len(argv):
         a = argv[i]
-        if a in ("--kernel", "--spacing", "--bem", "--set"):
+        if a in ("--bem", "--set"):
             if i + 1 >= len(argv):
                 sys.exit(f"tangential_velocity.py: {a} needs a value")
-            v = argv[i + 1]
-            if a == "--kernel":
-                kernel = v
-            elif a == "--spacing":
-                spacing = float(v)
-            elif a == "--bem":
-                bem = v
+            if a == "--bem":
+                bem = argv[i + 1]
             else:
-                sets += ["--set", v]
+                sets += ["--set", argv[i + 1]]
             i += 2
         else:
             pos.append(a)
             i += 1
-    if len(pos) < 3 or spacing is None:
-        sys.exit(__doc__.split("\n\n")[1] + "\n(--spacing, the grid spacing Δ in units of a, is required)")
-    if kernel not in ("peskin4", "roma3", "cosine4", "bao6"):
-        sys.exit(f"tangential_velocity.py: unknown kernel '{kernel}'")
+    if len(pos) < 3:
+        sys.exit(__doc__.split("\n\n")[1])
     case, prefix, times = pos[0], pos[1], pos[2:]
+    kernel, spacing, c_sheet = transfer(prefix)
     bem = bem or os.path.join(HERE, "..", "..", "build", "bem", "bem_shape_velocity")
     tri = read(prefix + "_tri.txt", 3).astype(int)
     X0 = read(prefix + "_t0.txt", 3)
-    cs = sheet_coefficient(kernel)
-    print(f"kernel {kernel}, Δ = {spacing:g} a: c_sheet/Δ = {cs / 2.0:.4f} (δu_t = −c f_t, μ = 1)")
+    print(f"kernel {kernel}, Δ = {spacing:g} a: c_sheet/Δ = {c_sheet / spacing:.4f} (δu_t = −c f_t)")
     rows = []
     for T in times:
         X = read(f"{prefix}_t{T}.txt", 3)
