@@ -70,8 +70,6 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
   std::unique_ptr<ft::SlipCorrection> corr;
   if (slip) {
     const ft::Grid& g = s.flow().grid();
-    if (std::abs(g.dx() - g.dy()) > 1e-12 * g.dx() || std::abs(g.dx() - g.dz()) > 1e-12 * g.dx())
-      throw std::invalid_argument("--slip-correction needs cubic cells");
     corr = std::make_unique<ft::SlipCorrection>(s.X, s.mesh().tri, g.dx(), s.flow().properties().mu,
                                                 ft::kernel_of(c.fronttrack.kernel));
     std::printf("slip correction: c = %.5g a (%.4f Δ)\n", corr->coefficient(), corr->coefficient() / g.dx());
@@ -150,6 +148,11 @@ int main(int argc, char** argv) {
     }
     if (times.empty()) throw std::invalid_argument("no output time given");
     c = load_case(argv[1], sets);
+    const auto& d = c.fronttrack.domain;
+    const auto& n = c.fronttrack.cells;
+    const double dx = d[0] / n[0], dy = d[1] / n[1], dz = d[2] / n[2];
+    if (slip && (std::abs(dx - dy) > 1e-12 * dx || std::abs(dx - dz) > 1e-12 * dx))
+      throw std::invalid_argument("--slip-correction needs cubic cells (fronttrack.domain / cells)");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ft_held_front: %s\n", e.what());
     return 2;

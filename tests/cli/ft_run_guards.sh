@@ -170,6 +170,7 @@ if [ "$(wc -l < "$tmp/h_t0.05_u.txt")" -eq "$(wc -l < "$tmp/h_t0.txt")" ] &&
 else
   bad "ft_held_front velocity or diagnostics files"
 fi
+expect 2 "needs cubic cells" "$tmp/case.toml" "$tmp/hx" 0.05 --slip-correction --set "fronttrack.cells=[16, 16, 16]"
 expect 0 "" "$tmp/case.toml" "$tmp/hs" 0.02 0.05 --slip-correction
 if [ -s "$tmp/hs_t0.05.txt" ] && ! cmp -s "$tmp/hs_t0.05.txt" "$tmp/h_t0.05.txt"; then
   ok "ft_held_front --slip-correction moves the front"
