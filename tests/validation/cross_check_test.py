@@ -41,7 +41,7 @@ with tempfile.TemporaryDirectory() as d:
     with open(path, "w") as f:
         json.dump(rows, f)
     rep = Rep()
-    X.extrapolated(rep, path)
+    X.extrapolated(rep, path, slip=os.path.join(d, 'none.json'))
     text = [b[1] for b in rep.blocks if b[0] == "p"]
     tables = [b for b in rep.blocks if b[0] == "table"]
     if not text or not text[0].startswith("1 of 2 held points"):
@@ -62,6 +62,36 @@ with tempfile.TemporaryDirectory() as d:
     X.extrapolated(rep, os.path.join(d, "absent.json"))
     if any(b[0] == "table" for b in rep.blocks) or "No acceptance table" not in rep.blocks[-1][1]:
         fail.append("missing file must give a note and no table")
+
+# The slip-correction table: only the a/9.6 rows, the count of values inside their tolerances,
+# and ✗ on a value outside (here: D at ε = 0.3, 4 % against 3 %, and the uncorrected row).
+def slip(eps, mode, spacing, rel):
+    r = {"eps": eps, "h": 2.0, "spacing": spacing, "mode": mode, "compressed": 0.05}
+    for q, tol in (("v_lat", 0.05), ("v_slip", 0.10), ("S22", 0.10), ("D", 0.03)):
+        r[f"rel_{q}"], r[f"tol_{q}"] = rel, tol
+    return r
+
+
+with tempfile.TemporaryDirectory() as d:
+    acc = os.path.join(d, "acceptance.json")
+    with open(acc, "w") as f:
+        json.dump(rows, f)
+    sp = os.path.join(d, "slip.json")
+    with open(sp, "w") as f:
+        json.dump([slip(0.1, "slip", "a/9.6", 0.02), slip(0.3, "slip", "a/9.6", 0.04),
+                   slip(0.1, "plain", "a/9.6", 0.2), slip(0.1, "slip", "a/6.4", 0.2)], f)
+    rep = Rep()
+    X.extrapolated(rep, acc, slip=sp)
+    tables = [b for b in rep.blocks if b[0] == "table"]
+    text = [b[1] for b in rep.blocks if b[0] == "p"]
+    if len(tables) != 2 or len(tables[1][2]) != 3:
+        fail.append("slip table: expected a second table with the three a/9.6 rows")
+    elif not any("7 of 8 values of 2 held points" in t for t in text):
+        fail.append(f"slip count: {text[-1]!r}")
+    else:
+        flags = {(r[0], r[2]): r[3] for r in tables[1][2]}
+        if flags[(0.3, "corrected")] != "+4.0 %" or not flags[(0.1, "as the solver is")].endswith("✗"):
+            fail.append(f"slip marks: {flags}")
 
 for f in fail:
     print("FAIL", f)

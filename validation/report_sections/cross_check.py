@@ -12,6 +12,8 @@ from report_sections.common import fmt
 
 ACCEPTANCE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                           "results", "acceptance.json")
+# Held points with and without the experimental slip correction (validation/ft/slip_check.py).
+SLIP = os.path.join(os.path.dirname(ACCEPTANCE), "interface", "slip_correction.json")
 QUANTITIES = [("v_lat", "V_lat"), ("v_slip", "V_slip"), ("S22", "S₂₂"), ("D", "D")]
 
 
@@ -48,7 +50,34 @@ def cell(r):
     return f"{ft} / {bem} ({100 * r['rel']:+.1f} %, {r['status']})"
 
 
-def extrapolated(rep, path=ACCEPTANCE):
+def slip_correction(rep, path=SLIP):
+    """The experiment of fronttrack/slip_correction.hpp at the paper's grid, one grid per value."""
+    rows = load(path)
+    if not rows:
+        return
+    grid = [r for r in rows if r["spacing"] == "a/9.6"]
+    slip = [r for r in grid if r["mode"] == "slip"]
+    keys = [k for k, _ in QUANTITIES]
+    inside = sum(abs(r[f"rel_{k}"]) <= r[f"tol_{k}"] for r in slip for k in keys)
+    rep.add("p", "The front tracking's membrane slips against its own tangential load by "
+                 "c = (Δ/2μ) Σ w_i w_j |i − j| (fronttrack/slip_correction.hpp, measured against the "
+                 "BEM on the same shapes: validation/results/interface/tangential_velocity.md). "
+                 "Correcting it is an experiment (ft_held_front --slip-correction), not yet the "
+                 "solver's method, so the table above and the suites are without it. At the "
+                 f"paper's grid, Δ = a/9.6, on one grid: {inside} of {len(keys) * len(slip)} values "
+                 f"of {len(slip)} held points are within the tolerances with the correction "
+                 "(validation/results/interface/slip_correction.md; V_lat and V_slip less the "
+                 "box's and the inertial shares; FT − BEM relative):")
+    table = []
+    for r in sorted(grid, key=lambda r: (r["eps"], r["h"], r["mode"])):
+        table.append([r["eps"], r["h"], "corrected" if r["mode"] == "slip" else "as the solver is"]
+                     + [f"{100 * r[f'rel_{k}']:+.1f} %" + ("" if abs(r[f"rel_{k}"]) <= r[f"tol_{k}"] else " ✗")
+                        for k in keys] + [f"{100 * r['compressed']:.0f} %"])
+    rep.add("table", ["ε", "h/a", "front tracking"] + [n for _, n in QUANTITIES]
+            + ["τ₂ < 0 at t′ = 40"], table)
+
+
+def extrapolated(rep, path=ACCEPTANCE, slip=SLIP):
     rep.section("Cross-check: front tracking at Δ → 0 against the boundary elements", "crosscheck")
     rows = load(path)
     if not rows:
@@ -80,3 +109,4 @@ def extrapolated(rep, path=ACCEPTANCE):
                      + ["yes" if (e, h) in closed else "no"])
     rep.add("table", ["ε", "h/a"] + [f"{n}: FT / BEM" for _, n in QUANTITIES] + ["all pass"],
             table)
+    slip_correction(rep, slip)
