@@ -4,7 +4,8 @@
 # with samples every t′ = 1. ε = 0.6 at h/a = 1.5, ε = 0.1 and 0.3 at h/a = 2, Δ = a/6.4 and a/9.6
 # both ways; a/12.8 with the correction (and without at ε = 0.3). ≈ 75 CPU-min, one thread a run.
 # With ALL=1 instead: the other six points of the acceptance table (ε = 0.1, 0.3, 0.6 at the
-# remaining heights of 1.5, 2, 3), with the correction at a/9.6 (≈ 25 CPU-min).
+# remaining heights of 1.5, 2, 3), with the correction at a/9.6, and ε = 0.1 at h/a = 1.5 and 3
+# at a/12.8 (≈ 60 CPU-min).
 #   validation/ft/slip_check.sh OUT [JOBS]      env BUILD: the build folder (default build)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -17,6 +18,7 @@ times=$(seq -s' ' 1 1 40)
 list=()
 if [ "${ALL:-0}" = 1 ]; then
   for p in 0.1:1.5 0.1:3 0.3:1.5 0.3:3 0.6:2 0.6:3; do list+=("96:$p:slip"); done
+  list+=(128:0.1:1.5:slip 128:0.1:3:slip)
 else
   for n in 64 96; do for p in 0.6:1.5 0.1:2 0.3:2; do for m in plain slip; do list+=("$n:$p:$m"); done; done; done
   list+=(128:0.3:2:plain 128:0.3:2:slip 128:0.1:2:slip 128:0.6:1.5:slip)
