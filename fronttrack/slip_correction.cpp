@@ -3,7 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
-#include <utility>
+
+#include "mesh/geometry.hpp"
 
 namespace caps::ft {
 
@@ -24,34 +25,29 @@ double sheet_slip_mean(Kernel k, int samples) {
   return sum / samples;
 }
 
-SlipCorrection::SlipCorrection(const Points& reference, std::vector<Triangle> tri, double spacing,
-                               double mu, Kernel k)
-    : tri_(std::move(tri)), sigma_(spacing), c_(spacing * sheet_slip_mean(k) / (2.0 * mu)) {
+double sheet_slip(Kernel k, double spacing, double mu) {
   if (!(spacing > 0.0) || !(mu > 0.0))
-    throw std::invalid_argument("SlipCorrection: need a positive spacing and viscosity");
+    throw std::invalid_argument("sheet_slip: need a positive spacing and viscosity");
+  return spacing * sheet_slip_mean(k) / (2.0 * mu);
+}
+
+SlipCorrection::SlipCorrection(const SurfaceMesh& reference, double spacing, double mu, Kernel k)
+    : mesh_(reference), sigma_(spacing), c_(sheet_slip(k, spacing, mu)) {
+  const Points& X = reference.x;
   const double r2 = 16.0 * sigma_ * sigma_;
-  neighbours_.resize(reference.size());
-  for (std::size_t i = 0; i < reference.size(); ++i)
-    for (std::size_t j = 0; j < reference.size(); ++j)
-      if ((reference[i] - reference[j]).squaredNorm() < r2) neighbours_[i].push_back(static_cast<int>(j));
+  neighbours_.resize(X.size());
+  for (std::size_t i = 0; i < X.size(); ++i)
+    for (std::size_t j = 0; j < X.size(); ++j)
+      if ((X[i] - X[j]).squaredNorm() < r2) neighbours_[i].push_back(static_cast<int>(j));
 }
 
 Points SlipCorrection::smoothed_tangential_load(const Points& X, const Points& F) const {
   if (X.size() != neighbours_.size() || F.size() != X.size())
     throw std::invalid_argument("SlipCorrection: X and F must have one entry per node");
-  std::vector<double> A(X.size(), 0.0);
-  Points n(X.size(), Vec3::Zero());
-  for (const auto& t : tri_) {
-    const Vec3 n2 = (X[t[1]] - X[t[0]]).cross(X[t[2]] - X[t[0]]);
-    const double a3 = n2.norm() / 6.0;
-    for (int m = 0; m < 3; ++m) {
-      A[t[m]] += a3;
-      n[t[m]] += n2;
-    }
-  }
+  const std::vector<double> A = node_areas(mesh_, X);
+  const Points n = node_normals(mesh_, X);
   Points ft(X.size());
   for (std::size_t i = 0; i < X.size(); ++i) {
-    n[i].normalize();
     const Vec3 f = F[i] / A[i];
     ft[i] = f - f.dot(n[i]) * n[i];
   }

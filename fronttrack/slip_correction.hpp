@@ -22,30 +22,31 @@
 #include <vector>
 
 #include "delta_kernel.hpp"
-#include "types.hpp"
+#include "mesh/surface_mesh.hpp"
 
 namespace caps::ft {
 
 // S(u) of (S1) at offset u ∈ [0, 1), and its mean over u (midpoint rule, `samples` points).
 double sheet_slip_sum(Kernel k, double u);
 double sheet_slip_mean(Kernel k, int samples = 256);
+// c of (S1), averaged over the offset: spacing × sheet_slip_mean(k) / (2 mu).
+double sheet_slip(Kernel k, double spacing, double mu);
 
 class SlipCorrection {
  public:
-  // reference: the membrane's nodes at rest, which fix each node's neighbours (within 4σ);
-  // tri: its triangles; spacing: Δ (cubic cells); mu: the fluid's viscosity.
-  SlipCorrection(const Points& reference, std::vector<Triangle> tri, double spacing, double mu,
-                 Kernel k);
+  // reference: the membrane mesh at rest, whose nodes fix each node's neighbours (within 4σ);
+  // spacing: Δ (cubic cells); mu: the fluid's viscosity.
+  SlipCorrection(const SurfaceMesh& reference, double spacing, double mu, Kernel k);
   double coefficient() const { return c_; }  // c of (S1), averaged over the offset
   // The tangential part of the load per area, f_t = (I − nn) F_n / A_n, at X (nodal forces F
-  // on the fluid, area-weighted node normals and the nodes' third of their triangles' area),
+  // on the fluid; node_normals and node_areas of mesh/geometry.hpp),
   // averaged with the Gaussian of width Δ and projected on the tangent plane again.
   Points smoothed_tangential_load(const Points& X, const Points& F) const;
   // U += c ⟨f_t⟩_Δ at X.
   void add(const Points& X, const Points& F, Points& U) const;
 
  private:
-  std::vector<Triangle> tri_;
+  SurfaceMesh mesh_;
   double sigma_, c_;
   std::vector<std::vector<int>> neighbours_;
 };

@@ -67,13 +67,14 @@ int main(int argc, char** argv) {
     Points X;
     try {
       X = read_points(argv[2], d.mesh().x.size());
+      if (c.flow.wall)
+        for (const auto& x : X)
+          if (!(x.y() > 0.0))
+            throw std::invalid_argument(std::string(argv[2]) + ": a node is not above the wall (y ≤ 0)");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bem_shape_velocity: %s\n", e.what());
       return 2;
     }
-    if (c.flow.wall)
-      for (const auto& x : X)
-        if (!(x.y() > 0.0)) throw std::invalid_argument("a node is not above the wall (y ≤ 0)");
     bem::Evaluation e;
     d.evaluate(X, e);
     FILE* f = std::fopen(argv[3], "w");

@@ -25,7 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "delta_kernel.hpp"
 #include "diagnostics/sample.hpp"
 #include "front_solver.hpp"
 #include "slip_correction.hpp"
@@ -70,11 +69,11 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
   std::unique_ptr<ft::SlipCorrection> corr;
   if (slip) {
     const ft::Grid& g = s.flow().grid();
-    corr = std::make_unique<ft::SlipCorrection>(s.X, s.mesh().tri, g.dx(), s.flow().properties().mu,
-                                                ft::kernel_of(c.fronttrack.kernel));
+    corr = std::make_unique<ft::SlipCorrection>(SurfaceMesh(s.X, s.mesh().tri), g.dx(),
+                                                s.flow().properties().mu, ft::kernel_of(c.fronttrack.kernel));
     std::printf("slip correction: c = %.5g a (%.4f Δ)\n", corr->coefficient(), corr->coefficient() / g.dx());
   }
-  Points Fc, Uc, dX;
+  Points Fc, dX;
   {
     FILE* f = std::fopen((prefix + "_tri.txt").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + prefix + "_tri.txt");
@@ -87,9 +86,8 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
   {
     // The transfer's own numbers, for the comparison scripts: Δ and the sheet slip c of (S1).
     const ft::Grid& g = s.flow().grid();
-    const ft::Kernel k = ft::kernel_of(c.fronttrack.kernel);
     std::fprintf(diag, "# kernel %s spacing %.17g c_sheet %.17g\n", c.fronttrack.kernel.c_str(), g.dx(),
-                 g.dx() * ft::sheet_slip_mean(k) / (2.0 * s.flow().properties().mu));
+                 ft::sheet_slip(ft::kernel_of(c.fronttrack.kernel), g.dx(), s.flow().properties().mu));
   }
   std::fprintf(diag, "# t D phi S11 S12 S13 S21 S22 S23 S31 S32 S33 v_lat v_slip area volume\n");
   for (double T : times) {
@@ -97,7 +95,7 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
       const double dt = std::min(s.automatic_dt(), T - s.t);
       s.step(dt);
       if (corr) {
-        s.sample_state(Fc, Uc);
+        s.particle().force().forces(s.X, Fc);  // the load only: no interpolation needed
         dX.assign(s.X.size(), Vec3::Zero());
         corr->add(s.X, Fc, dX);
         for (std::size_t n = 0; n < s.X.size(); ++n) s.X[n] += dt * dX[n];

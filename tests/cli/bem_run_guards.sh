@@ -112,10 +112,12 @@ f = h5py.File(sys.argv[1], "r")
 np.savetxt(sys.argv[2], f[sorted(k for k in f if k.startswith("step_"))[0]]["x"][:])
 PY
 head -n 5 "$tmp/sphere.txt" > "$tmp/short.txt"
+awk '{ print $1, $2 - 10, $3 }' "$tmp/sphere.txt" > "$tmp/below.txt"
 expect 2 "usage" "$tmp/case.toml"
 expect 2 "unexpected argument" "$tmp/case.toml" "$tmp/sphere.txt" "$tmp/sv.txt" --bogus
 expect 2 "nodes, the case's mesh has" "$tmp/case.toml" "$tmp/short.txt" "$tmp/sv.txt"
 expect 2 "cannot read" "$tmp/case.toml" "$tmp/none.txt" "$tmp/sv.txt"
+expect 2 "not above the wall" "$tmp/case.toml" "$tmp/below.txt" "$tmp/sv.txt"
 expect 0 "" "$tmp/case.toml" "$tmp/sphere.txt" "$tmp/sv.txt"
 if [ "$(wc -l < "$tmp/sv.txt")" -eq "$(wc -l < "$tmp/sphere.txt")" ] &&
    awk 'NF != 6 { exit 1 }' "$tmp/sv.txt"; then

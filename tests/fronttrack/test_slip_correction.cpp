@@ -62,8 +62,7 @@ TEST(SlipCorrection, MeanSlipOfTheKernels) {
   EXPECT_NEAR(sheet_slip_mean(Kernel::Roma3), 0.532, 0.0015);
   EXPECT_NEAR(sheet_slip_mean(Kernel::Peskin4), 0.762, 0.0015);
   EXPECT_NEAR(sheet_slip_mean(Kernel::Bao6), 0.905, 0.0015);
-  const Points X = icosphere(2).x;
-  const SlipCorrection s(X, icosphere(2).tri, 0.1, 2.0, Kernel::Peskin4);
+  const SlipCorrection s(icosphere(2), 0.1, 2.0, Kernel::Peskin4);
   EXPECT_DOUBLE_EQ(s.coefficient(), 0.1 * sheet_slip_mean(Kernel::Peskin4) / 4.0);
 }
 
@@ -74,7 +73,7 @@ TEST(SlipCorrection, AddsTheSmoothedTangentialLoad) {
   // asymmetry about a node (tolerance 2 % of c p).
   const SurfaceMesh m = icosphere(4);
   const double c_mu = 1.0, d = 0.1, p = 3.0;
-  const SlipCorrection s(m.x, m.tri, d, c_mu, Kernel::Peskin4);
+  const SlipCorrection s(m, d, c_mu, Kernel::Peskin4);
   std::vector<double> A(m.x.size(), 0.0);
   for (const auto& t : m.tri) {
     const double a3 = (m.x[t[1]] - m.x[t[0]]).cross(m.x[t[2]] - m.x[t[0]]).norm() / 6.0;
@@ -99,9 +98,9 @@ TEST(SlipCorrection, AddsTheSmoothedTangentialLoad) {
 
 TEST(SlipCorrection, RefusesBadArguments) {
   const SurfaceMesh m = icosphere(1);
-  EXPECT_THROW(SlipCorrection(m.x, m.tri, 0.0, 1.0, Kernel::Peskin4), std::invalid_argument);
-  EXPECT_THROW(SlipCorrection(m.x, m.tri, 0.1, -1.0, Kernel::Peskin4), std::invalid_argument);
-  const SlipCorrection s(m.x, m.tri, 0.1, 1.0, Kernel::Peskin4);
+  EXPECT_THROW(SlipCorrection(m, 0.0, 1.0, Kernel::Peskin4), std::invalid_argument);
+  EXPECT_THROW(SlipCorrection(m, 0.1, -1.0, Kernel::Peskin4), std::invalid_argument);
+  const SlipCorrection s(m, 0.1, 1.0, Kernel::Peskin4);
   Points F(m.x.size() - 1, Vec3::Zero()), U(m.x.size(), Vec3::Zero());
   EXPECT_THROW(s.add(m.x, F, U), std::invalid_argument);
 }
