@@ -37,6 +37,8 @@ void visit_state(S& s, D& next_sample, D& next_snapshot, F&& f) {
   }
   f("X", s.X);
   if (s.viscosity()) f("X_mu", s.viscosity_front());  // λ ≠ 1: the front of μⁿ (front_solver.hpp)
+  f("U_pred", s.predictor_velocity());  // I[uⁿ](X^{n−½}), the next step's predictor (front_solver.hpp)
+  f("have_predictor", s.predictor_valid());
   f("t", s.t);
   f("steps", s.steps);
   f("dt_prev", fl.dt_prev);
@@ -157,7 +159,7 @@ bool read_checkpoint(const fs::path& file, FrontSolver& s, double& next_sample,
   if (checksum(s, next_sample, next_snapshot) != *stored)
     throw CaseError(file.string() + ": checksum mismatch, the file is damaged; delete it to "
                     "start from t = 0");
-  s.restore_viscosity();  // λ ≠ 1: μⁿ from the stored X̃ⁿ
+  s.restore_step_state();  // λ ≠ 1: μⁿ from the stored X̃ⁿ; the stored predictor is X's
   return true;
 }
 

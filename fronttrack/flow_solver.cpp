@@ -93,7 +93,7 @@ void FlowSolver::step(double dt, const Velocity& f, PlaneRange f_planes) {
       Stopwatch sw(timers.advection);
       const PredictorTerms t{2.0 * a, props_.rho, r, implicit_base() ? props_.U_top : 0.0, first,
                              f_planes};
-      predictor_rhs(u, N_prev, f, p, t, adv_work_, N_, rhs_);
+      predictor_rhs(u, f, p, t, adv_work_, N_prev, rhs_);  // Nⁿ over Nⁿ⁻¹
     }
     Stopwatch sw(timers.viscous);
     predict_uniform(a);
@@ -104,14 +104,19 @@ void FlowSolver::step(double dt, const Velocity& f, PlaneRange f_planes) {
   for (std::size_t m = 0; m < div_.data.size(); ++m) rhs_p_.data[m] = a * div_.data[m];
   solve_p_.solve(0.0, -1.0, rhs_p_, phi_);
   add_gradient(phi_, -1.0 / a, u);
-  const double b = 0.5 * props_.mu;
+  const std::size_t n = p.data.size();
+  double* pc = p.data.data();
+  const double *fc = phi_.data.data(), *dc = div_.data.data();
   if (mu_) {
-    for (std::size_t m = 0; m < p.data.size(); ++m)
-      p.data[m] += phi_.data[m] - 0.5 * mu_->centre.data[m] * div_.data[m];
+    const double* mc = mu_->centre.data.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m) pc[m] += fc[m] - 0.5 * mc[m] * dc[m];
+    std::swap(N_prev, N_);
   } else {
-    for (std::size_t m = 0; m < p.data.size(); ++m) p.data[m] += phi_.data[m] - b * div_.data[m];
+    const double b = 0.5 * props_.mu;
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < n; ++m) pc[m] += fc[m] - b * dc[m];
   }
-  std::swap(N_prev, N_);
   dt_prev = dt;
   have_history = true;
 }

@@ -46,6 +46,7 @@ FrontSolver::FrontSolver(const Case& c)
   retraction_ = c.fronttrack.retraction * std::min({g0.dx(), g0.dy(), g0.dz()});
   interp_retracted_ = c.fronttrack.retraction_mode != "spread";
   X = particle_.mesh().x;
+  U_pred_.assign(X.size(), Vec3::Zero());
   flow_.set_couette();
   if (particle_.variable_viscosity()) {
     const Grid& g = flow_.grid();
@@ -54,13 +55,13 @@ FrontSolver::FrontSolver(const Case& c)
     mu_n_ = std::make_unique<Viscosity>(g);
     mu_np1_ = std::make_unique<Viscosity>(g);
     X_mu_ = X;
-    restore_viscosity();
     const double lambda = particle_.viscosity_ratio();
     const bool semi = std::max(lambda, 1.0 / lambda) <= kSemiImplicitMaxContrast;
     // check_geometry refuses the implicit base-flow advection with the conjugate-gradient scheme.
     flow_.set_viscosity(mu_n_.get(), mu_np1_.get(), c.fronttrack.viscous_tolerance,
                         semi ? ViscousScheme::SemiImplicit : ViscousScheme::ConjugateGradient);
   }
+  restore_step_state();
 }
 
 void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
@@ -69,9 +70,8 @@ void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
   mu.set_from_indicator(*I_, flow_.properties().mu, particle_.viscosity_ratio());
 }
 
-void FrontSolver::restore_viscosity() {
-  if (!mu_np1_) return;
-  update_viscosity(X_mu_, *mu_np1_);
+void FrontSolver::restore_step_state() {
+  if (mu_np1_) update_viscosity(X_mu_, *mu_np1_);
   X_after_ = X;
 }
 
@@ -92,12 +92,16 @@ void FrontSolver::step(double dt) {
   const Grid& g = flow_.grid();
   StepTimers& tm = flow_.timers;
   const double U = flow_.properties().U_top;
-  Points U0, Uh, U1, F, Xh(X.size());
-  {
+  Points Uh, U1, F, Xh(X.size());
+  // The predictor velocity (header): the last step's I[uⁿ](X^{n−½}) while X is the front that
+  // step left; otherwise (the first step, X set from outside) I[uⁿ](Xⁿ).
+  const bool continued = have_predictor_ && X == X_after_;
+  if (!continued) {
     Stopwatch sw(tm.spread_interp);
     stencils_.assign(g, interp_retracted_ ? at_transfer(X) : X, kernel_);
-    interpolate(stencils_, flow_.u, U0, U);
+    interpolate(stencils_, flow_.u, U_pred_, U);
   }
+  const Points& U0 = U_pred_;
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
   {
     Stopwatch sw(tm.membrane);
@@ -135,6 +139,7 @@ void FrontSolver::step(double dt) {
   }
   Stopwatch sw(tm.front);
   for (std::size_t n = 0; n < X.size(); ++n) Uh[n] = 0.5 * (Uh[n] + U1[n]);
+  U_pred_.swap(U1);  // I[uⁿ⁺¹](X^{n+½}): the next step's predictor velocity
   // Held mode: the centroid velocity of the fluid velocity at the midpoint front.
   const double vy_hold = hold_height_ ? centroid_velocity(Xh, mesh().tri, Uh).y() : 0.0;
   {
@@ -146,7 +151,8 @@ void FrontSolver::step(double dt) {
     X[n] += dt * Uh[n];
     X[n].y() -= dt * vy_hold;
   }
-  if (mu_n_) X_after_ = X;
+  X_after_ = X;
+  have_predictor_ = true;
   ++tm.steps;
   t += dt;
   ++steps;

@@ -1,17 +1,23 @@
 #pragma once
 // One front-tracking step (λ = 1), the immersed-boundary midpoint scheme:
-//   X^{n+½} = Xⁿ + (Δt/2) I[uⁿ](Xⁿ)            (I: interpolation with the delta kernel)
+//   X^{n+½} = Xⁿ + (Δt/2) Uᵖ,  Uᵖ = I[uⁿ](X^{n−½})   (I: interpolation with the delta kernel)
 //   F = F_node(X^{n+½}) (common/),  f = S[F](X^{n+½})  (S: spreading, the adjoint of I)
 //   uⁿ⁺¹ = NavierStokes(uⁿ, f)                   (flow_solver.hpp)
 //   Xⁿ⁺¹ = Xⁿ + Δt · ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½})  (drops: plus the tangential mesh relaxation)
-// Second order in time for the front and the fluid.
-// λ ≠ 1: the indicator function (indicator.hpp) of the predicted front X̃ⁿ⁺¹ = Xⁿ + Δt I[uⁿ](Xⁿ)
+// Second order in time for the front and the fluid. The predictor velocity Uᵖ is the previous
+// step's I[uⁿ](X^{n−½}), at the right time level and at a position O(Δt) from Xⁿ: X^{n+½} is
+// then within O(Δt²) of the front at t^{n+½}, all the midpoint rule needs, and a step
+// interpolates twice instead of three times (I[uⁿ](Xⁿ) and its stencils cost ≈ 6 % of a step at
+// the paper's resolution). On the first step, and whenever X was set from outside since the last
+// step, Uᵖ = I[uⁿ](Xⁿ) (the earlier predictor); a checkpoint stores Uᵖ, so that a resumed run is
+// the uninterrupted one.
+// λ ≠ 1: the indicator function (indicator.hpp) of the predicted front X̃ⁿ⁺¹ = Xⁿ + Δt Uᵖ
 // gives μⁿ⁺¹ = μ_m[1 + (λ − 1)I] for the second half of the variable-viscosity Crank–Nicolson
 // step (flow_solver.hpp); μⁿ of the first half is the previous step's μⁿ⁺¹, so each time level
 // has one viscosity and a step computes one indicator, not two. It is that of X̃ⁿ, which differs
-// from Xⁿ by Δt (½(I[uⁿ⁻¹] + I[uⁿ])(X^{n−½}) − I[uⁿ⁻¹](Xⁿ⁻¹)) = O(Δt²): inside the step's
-// second order. Where X was set from outside since the last step (the first step, a test), μⁿ
-// is computed from X; a checkpoint stores X̃ⁿ so that a resumed run is the uninterrupted one.
+// from Xⁿ by O(Δt²): inside the step's second order. Where X was set from outside since the
+// last step (the first step, a test), μⁿ is computed from X; a checkpoint stores X̃ⁿ so that a
+// resumed run is the uninterrupted one.
 #include <memory>
 
 #include "flow_solver.hpp"
@@ -61,11 +67,18 @@ class FrontSolver {
   // λ ≠ 1: the indicator and viscosity of the last step (nullptr for λ = 1).
   const Field* indicator() const { return I_.get(); }
   const Viscosity* viscosity() const { return mu_np1_.get(); }
-  // λ ≠ 1: X̃ⁿ, the front whose indicator gave the viscosity(); the checkpoint's state. After
-  // assigning it and X (read_checkpoint), restore_viscosity() recomputes the viscosity from it.
+  // λ ≠ 1: X̃ⁿ, the front whose indicator gave the viscosity(); the checkpoint's state.
   Points& viscosity_front() { return X_mu_; }
   const Points& viscosity_front() const { return X_mu_; }
-  void restore_viscosity();
+  // The predictor velocity Uᵖ of the next step (header) and whether it is set (false before
+  // the first step); the checkpoint's state.
+  Points& predictor_velocity() { return U_pred_; }
+  const Points& predictor_velocity() const { return U_pred_; }
+  bool& predictor_valid() { return have_predictor_; }
+  bool predictor_valid() const { return have_predictor_; }
+  // After assigning X and that state (read_checkpoint): marks them as the last step's, so that
+  // the next step continues from them, and recomputes the viscosity (λ ≠ 1) from X̃ⁿ.
+  void restore_step_state();
   Points X;      // current node positions
   double t = 0;  // current time
   long steps = 0;
@@ -88,6 +101,9 @@ class FrontSolver {
   std::unique_ptr<Viscosity> mu_n_, mu_np1_;
   Points X_mu_;     // the front of mu_np1_ (X̃ⁿ⁺¹ of the last step)
   Points X_after_;  // X as the last step left it: while X equals it, mu_np1_ is the next μⁿ
+                    // and U_pred_ the next predictor velocity
+  Points U_pred_;   // Uᵖ (header)
+  bool have_predictor_ = false;
   bool hold_height_ = false;
   void update_viscosity(const Points& X, Viscosity& mu);
 };

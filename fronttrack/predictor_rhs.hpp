@@ -22,8 +22,10 @@ struct PredictorTerms {
   PlaneRange f_planes = PlaneRange::every();
 };
 
-// Writes N (Nⁿ) and rhs; reads N_prev only when !t.first. work: the advection's edge planes.
-void predictor_rhs(const Velocity& u, const Velocity& N_prev, const Velocity& f, const Field& p,
-                   const PredictorTerms& t, AdvectionWork& work, Velocity& N, Velocity& rhs);
+// N holds Nⁿ⁻¹ on entry (read only when !t.first) and Nⁿ on return: the advection is written in
+// place of its history, which saves the write of a separate field in this memory-bound pass.
+// Writes rhs. work: the advection's edge planes.
+void predictor_rhs(const Velocity& u, const Velocity& f, const Field& p, const PredictorTerms& t,
+                   AdvectionWork& work, Velocity& N, Velocity& rhs);
 
 }  // namespace caps::ft

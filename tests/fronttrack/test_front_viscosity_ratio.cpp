@@ -172,18 +172,25 @@ TEST(FrontViscosityRatio, FrontIsSecondOrderInTime) {
   // ViscousTimeOrder. Measured: orders 1.94, 2.24, 2.03 (λ = 5) and 2.10, 2.00, 2.06 (λ = 0.2);
   // with μⁿ computed afresh from Xⁿ (two indicator functions a step) the errors are the same
   // within 0.5 %. A viscosity lagged by a step (μⁿ⁺¹ from Xⁿ instead of the predicted front) is
-  // an O(Δt) error in the viscous term: orders 0.97–1.25, and the test fails.
-  for (double lambda : {5.0, 0.2}) {
+  // an O(Δt) error in the viscous term: orders 0.97–1.25, and the test fails. The predictor
+  // velocity of every λ is the last step's I[uⁿ](X^{n−½}) (front_solver.hpp); λ = 1 at T/32,
+  // T/64, T/128 against T/1024 measures 1.86, 1.96, 2.05. A predictor left at the first step's
+  // value (never renewed) gives orders 1.3–1.7 at every λ, and the test fails.
+  for (double lambda : {5.0, 0.2, 1.0}) {
     Case c = parse_case(kCapsule, "test");
     c.particle.viscosity_ratio = lambda;
     const double T = 0.2;
-    const Points ref = front_at(c, T, 256);
+    // λ = 1 (the constant-μ path) reaches its asymptotic range later: orders 1.46, 1.71, 1.93
+    // from T/8, the same to 0.1 % with the earlier predictor I[uⁿ](Xⁿ); its sequence starts
+    // two halvings finer.
+    const int n0 = lambda == 1.0 ? 32 : 8, nref = 32 * n0;
+    const Points ref = front_at(c, T, nref);
     double e[4];
-    for (int m = 0; m < 4; ++m) e[m] = max_distance(front_at(c, T, 8 << m), ref);
+    for (int m = 0; m < 4; ++m) e[m] = max_distance(front_at(c, T, n0 << m), ref);
     for (int m = 0; m < 3; ++m) {
       const double order = std::log2(e[m] / e[m + 1]);
-      std::printf("lambda = %g: dt = T/%d error %.3e, order %.3f\n", lambda, 8 << m, e[m], order);
-      EXPECT_GE(order, 1.8) << "lambda " << lambda << ", dt = T/" << (8 << m);
+      std::printf("lambda = %g: dt = T/%d error %.3e, order %.3f\n", lambda, n0 << m, e[m], order);
+      EXPECT_GE(order, 1.8) << "lambda " << lambda << ", dt = T/" << (n0 << m);
     }
   }
 }

@@ -67,6 +67,13 @@ double rel_diff(const Velocity& a, const Velocity& b) {
   return d / s;
 }
 
+// predictor_rhs with N holding Nⁿ⁻¹ = in.Np on entry, as FlowSolver keeps it.
+void rhs_of(const Inputs& in, const PredictorTerms& t, AdvectionWork& work, Velocity& N,
+            Velocity& R) {
+  N = in.Np;
+  predictor_rhs(in.u, in.f, in.p, t, work, N, R);
+}
+
 }  // namespace
 
 TEST(PredictorRhs, IsTheCompositionOfTheOperators) {
@@ -76,7 +83,7 @@ TEST(PredictorRhs, IsTheCompositionOfTheOperators) {
       const PredictorTerms t{2.0 * 0.3 / 0.01, 0.3, 0.7, U_top, first};
       Velocity N(in.g), R(in.g), N0(in.g), R0(in.g);
       AdvectionWork work(in.g);
-      predictor_rhs(in.u, in.Np, in.f, in.p, t, work, N, R);
+      rhs_of(in, t, work, N, R);
       composition(in, t, N0, R0);
       // Round-off only: the same formulas, FMA contraction aside.
       EXPECT_LT(rel_diff(N, N0), 1e-14) << "U_top " << U_top << " first " << first;
@@ -90,7 +97,7 @@ TEST(PredictorRhs, EveryTermCounts) {
   const PredictorTerms t{60.0, 0.3, 0.7, 4.0, false};
   Velocity N(in.g), R(in.g);
   AdvectionWork work(in.g);
-  predictor_rhs(in.u, in.Np, in.f, in.p, t, work, N, R);
+  rhs_of(in, t, work, N, R);
   for (int c = 0; c < 5; ++c) {
     Inputs other;
     PredictorTerms t2 = t;
@@ -100,7 +107,7 @@ TEST(PredictorRhs, EveryTermCounts) {
     if (c == 3) other.p.data[3] += 1.0;
     if (c == 4) t2.U_top = 0.0;
     Velocity N2(in.g), R2(in.g);
-    predictor_rhs(other.u, other.Np, other.f, other.p, t2, work, N2, R2);
+    rhs_of(other, t2, work, N2, R2);
     EXPECT_GT(rel_diff(R2, R), 1e-6) << "term " << c;
   }
 }
@@ -112,7 +119,7 @@ TEST(PredictorRhs, OneAndTwoThreadsAgreeBitwise) {
   for (int nt = 1; nt <= 2; ++nt) {
     omp_set_num_threads(nt);
     AdvectionWork work(in.g);
-    predictor_rhs(in.u, in.Np, in.f, in.p, {60.0, 0.3, 0.7, 4.0, false}, work, N[nt - 1],
+    rhs_of(in, {60.0, 0.3, 0.7, 4.0, false}, work, N[nt - 1],
                   R[nt - 1]);
   }
   omp_set_num_threads(saved);
@@ -133,13 +140,13 @@ TEST(PredictorRhs, ReadsTheForceOnlyOnItsPlanes) {
   PredictorTerms t{60.0, 0.3, 0.7, 4.0, false};
   Velocity N(in.g), R(in.g), N2(in.g), R2(in.g), N3(in.g), R3(in.g);
   AdvectionWork work(in.g);
-  predictor_rhs(in.u, in.Np, in.f, in.p, t, work, N, R);
+  rhs_of(in, t, work, N, R);
   t.f_planes = {3, 5};
-  predictor_rhs(in.u, in.Np, in.f, in.p, t, work, N2, R2);
+  rhs_of(in, t, work, N2, R2);
   EXPECT_EQ(R.u.data, R2.u.data);
   EXPECT_EQ(R.v.data, R2.v.data);
   EXPECT_EQ(R.w.data, R2.w.data);
   t.f_planes = {3, 4};
-  predictor_rhs(in.u, in.Np, in.f, in.p, t, work, N3, R3);
+  rhs_of(in, t, work, N3, R3);
   EXPECT_GT(rel_diff(R3, R), 1e-6);
 }
