@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "diagnostics/sample.hpp"
+#include "laws/law.hpp"
 #include "mesh/geometry.hpp"
 #include "operators.hpp"
 #include "spread_interp.hpp"
@@ -64,6 +66,31 @@ FrontSolver::FrontSolver(const Case& c)
   restore_step_state();
 }
 
+std::string slip_correction_refusal(const Case& c) {
+  if (c.is_drop()) return "the slip correction is for elastic membranes (capsules), not drops";
+  const Grid g = grid_of(c);
+  if (std::abs(g.dx() - g.dy()) > 1e-12 * g.dx() || std::abs(g.dx() - g.dz()) > 1e-12 * g.dx())
+    return "the slip correction needs cubic cells (fronttrack.domain / cells)";
+  if (c.fronttrack.retraction != 0.0) return "the slip correction needs fronttrack.retraction = 0";
+  return "";
+}
+
+void FrontSolver::set_slip_correction(bool on) {
+  if (!on) {
+    slip_.reset();
+    return;
+  }
+  if (const std::string why = slip_correction_refusal(case_); !why.empty())
+    throw std::invalid_argument(why);
+  const Grid& g = flow_.grid();
+  const double mu = flow_.properties().mu;
+  slip_ = std::make_unique<SlipCorrection>(particle_.mesh(), g.dx(), mu, kernel_);
+  const double M = (1.0 + area_modulus_ratio(case_.particle.law, case_.particle.law_parameters)) *
+                   particle_.modulus();
+  slip_dt_limit_ = kSlipStability * g.dx() * g.dx() / (slip_->coefficient() * M);
+  have_predictor_ = false;  // the next predictor carries the correction
+}
+
 void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
   Stopwatch sw(flow_.timers.indicator);
   indicator_->compute(particle_.mesh(), Xs, *I_);
@@ -97,15 +124,28 @@ void FrontSolver::step(double dt) {
   // step left; otherwise (the first step, X set from outside) I[uⁿ](Xⁿ).
   const bool continued = have_predictor_ && X == X_after_;
   if (!continued) {
-    Stopwatch sw(tm.spread_interp);
-    stencils_.assign(g, interp_retracted_ ? at_transfer(X) : X, kernel_);
-    interpolate(stencils_, flow_.u, U_pred_, U);
+    {
+      Stopwatch sw(tm.spread_interp);
+      stencils_.assign(g, interp_retracted_ ? at_transfer(X) : X, kernel_);
+      interpolate(stencils_, flow_.u, U_pred_, U);
+    }
+    if (slip_) {
+      Stopwatch sw(tm.membrane);
+      particle_.force().forces(X, F);
+      const Points W0 = slip_->velocity(X, F);
+      for (std::size_t n = 0; n < X.size(); ++n) U_pred_[n] += W0[n];
+    }
   }
   const Points& U0 = U_pred_;
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
   {
     Stopwatch sw(tm.membrane);
     particle_.force().forces(Xh, F);
+  }
+  Points Ws;  // the slip correction c⟨f_t⟩_Δ at X^{n+½}, of the load the step spreads
+  if (slip_) {
+    Stopwatch sw(tm.membrane);
+    Ws = slip_->velocity(Xh, F);
   }
   {
     Stopwatch sw(tm.spread_interp);
@@ -139,6 +179,8 @@ void FrontSolver::step(double dt) {
   }
   Stopwatch sw(tm.front);
   for (std::size_t n = 0; n < X.size(); ++n) Uh[n] = 0.5 * (Uh[n] + U1[n]);
+  if (slip_)
+    for (std::size_t n = 0; n < X.size(); ++n) Uh[n] += Ws[n], U1[n] += Ws[n];
   U_pred_.swap(U1);  // I[uⁿ⁺¹](X^{n+½}): the next step's predictor velocity
   // Held mode: the centroid velocity of the fluid velocity at the midpoint front.
   const double vy_hold = hold_height_ ? centroid_velocity(Xh, mesh().tri, Uh).y() : 0.0;
@@ -174,14 +216,20 @@ double FrontSolver::advective_speed() const {
   return std::max(fp.U_top * ymax / flow_.grid().Ly + du, 1e-12);
 }
 
+double FrontSolver::membrane_dt_limit() const {
+  const Grid& g = flow_.grid();
+  const double h = std::min({g.dx(), g.dy(), g.dz()});
+  // Membrane limit on the grid scale: the front cannot resolve finer than the kernel width.
+  const double mem = kMembraneStability * particle_.damping_factor() *
+                     particle_.relaxation_time(std::max(h, particle_.shortest_edge()));
+  return slip_ ? std::min(mem, slip_dt_limit_) : mem;
+}
+
 double FrontSolver::automatic_dt() const {
   const Grid& g = flow_.grid();
   const double h = std::min({g.dx(), g.dy(), g.dz()});
   const double adv = case_.fronttrack.cfl * h / advective_speed();
-  // Membrane limit on the grid scale: the front cannot resolve finer than the kernel width.
-  const double mem = case_.fronttrack.safety * kMembraneStability * particle_.damping_factor() *
-                     particle_.relaxation_time(std::max(h, particle_.shortest_edge()));
-  return std::min(adv, mem);
+  return std::min(adv, case_.fronttrack.safety * membrane_dt_limit());
 }
 
 }  // namespace caps::ft

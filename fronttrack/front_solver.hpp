@@ -19,11 +19,13 @@
 // last step (the first step, a test), μⁿ is computed from X; a checkpoint stores X̃ⁿ so that a
 // resumed run is the uninterrupted one.
 #include <memory>
+#include <string>
 
 #include "flow_solver.hpp"
 #include "io/case_file.hpp"
 #include "membrane/particle.hpp"
 #include "indicator.hpp"
+#include "slip_correction.hpp"
 #include "spread_interp.hpp"
 #include "viscosity.hpp"
 
@@ -36,6 +38,10 @@ FluidProperties fluid_of(const Case& c);
 // c with an unset particle.x0, z0 (io/case_file.hpp, kCentre) at the box centre L_x/2, L_z/2,
 // away from the periodic seam; FrontSolver starts every front there.
 Case resolve_box_start(const Case& c);
+
+// Why FrontSolver::set_slip_correction refuses case c (a drop, non-cubic cells, a retraction),
+// empty if it does not.
+std::string slip_correction_refusal(const Case& c);
 
 class FrontSolver {
  public:
@@ -58,6 +64,16 @@ class FrontSolver {
   // centroid's wall-normal velocity, as the boundary-element solver's held mode, so the
   // centroid stays at its height while the shape and the flow evolve.
   void hold_height(bool on) { hold_height_ = on; }
+  // The membrane's tangential slip correction (slip_correction.hpp, (S1)): the nodes move with
+  // ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½}) + c⟨f_t⟩_Δ, the load F the step spreads at X^{n+½}, and the
+  // predictor velocity carries the same term (second order in time). An experiment for
+  // ft_held_front --slip-correction, not a case-file option. Throws std::invalid_argument with
+  // slip_correction_refusal's reason. sample_state's U stays the fluid's interpolated velocity.
+  void set_slip_correction(bool on);
+  const SlipCorrection* slip_correction() const { return slip_.get(); }
+  // The explicit membrane limit of the step (automatic_dt's second limit at safety = 1): the
+  // coupling limit kMembraneStability below and, with the slip correction, kSlipStability.
+  double membrane_dt_limit() const;
 
   const Case& case_params() const { return case_; }
   const SurfaceMesh& mesh() const { return particle_.mesh(); }
@@ -105,6 +121,8 @@ class FrontSolver {
   Points U_pred_;   // Uᵖ (header)
   bool have_predictor_ = false;
   bool hold_height_ = false;
+  std::unique_ptr<SlipCorrection> slip_;
+  double slip_dt_limit_ = 0.0;
   void update_viscosity(const Points& X, Viscosity& mu);
 };
 
@@ -114,6 +132,14 @@ class FrontSolver {
 // 20% off at 4εΔ; with the default [fronttrack] safety = 0.5 the automatic step is εΔ. For
 // λ < 1 the limit is scaled by Particle::damping_factor, (1 + λ)/2.
 inline constexpr double kMembraneStability = 2.0;
+
+// Limit of the explicit slip correction, dt ≤ kSlipStability σ²/(c M): a tangential mode of
+// wavenumber k relaxes under c⟨f_t⟩_Δ at the rate c M k² exp(−k²σ²/2) (M = K_s + G_s, the
+// membrane's small-strain longitudinal modulus; the Gaussian of width σ = Δ), largest at
+// k² = 2/σ², 2c M/(e σ²); the midpoint step is stable for rate·dt ≤ 2. For NH with peskin4
+// (c = 0.381 Δ/μ, M = 4G_s) it is 1.78 εΔ/(γ̇a), a little below kMembraneStability's 2 εΔ;
+// for Skalak C = 10 (M = 22 G_s) 0.32 εΔ/(γ̇a).
+inline constexpr double kSlipStability = 2.718281828459045;
 
 // Largest viscosity contrast max(λ, 1/λ) stepped by the semi-implicit viscous scheme
 // (flow_solver.hpp); beyond it the conjugate-gradient scheme. The semi-implicit step damps the

@@ -72,9 +72,8 @@ double StepGuard::stable_dt(const FrontSolver& s) const {
   const Grid& g = s.flow().grid();
   const double h = std::min({g.dx(), g.dy(), g.dz()});
   const double umax = s.advective_speed();
-  const Particle& p = s.particle();  // the same limit as FrontSolver::automatic_dt at safety = 1
-  const double mem = kMembraneStability * p.damping_factor() * p.relaxation_time(std::max(h, p.shortest_edge()));
-  return std::min(h / umax, mem);
+  // The same limits as FrontSolver::automatic_dt at cfl = safety = 1.
+  return std::min(h / umax, s.membrane_dt_limit());
 }
 
 void StepGuard::check_start(const FrontSolver& s) const {

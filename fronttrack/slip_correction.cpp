@@ -47,13 +47,17 @@ Points SlipCorrection::smoothed_tangential_load(const Points& X, const Points& F
   const std::vector<double> A = node_areas(mesh_, X);
   const Points n = node_normals(mesh_, X);
   Points ft(X.size());
-  for (std::size_t i = 0; i < X.size(); ++i) {
+  const int nn = static_cast<int>(X.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
     const Vec3 f = F[i] / A[i];
     ft[i] = f - f.dot(n[i]) * n[i];
   }
   Points out(X.size());
   const double inv2s2 = 0.5 / (sigma_ * sigma_);
-  for (std::size_t i = 0; i < X.size(); ++i) {
+  // Each node sums its own neighbours in a fixed order: the same bits for any thread count.
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
     Vec3 sum = Vec3::Zero();
     double wsum = 0.0;
     for (int j : neighbours_[i]) {
@@ -67,10 +71,16 @@ Points SlipCorrection::smoothed_tangential_load(const Points& X, const Points& F
   return out;
 }
 
+Points SlipCorrection::velocity(const Points& X, const Points& F) const {
+  Points W = smoothed_tangential_load(X, F);
+  for (Vec3& w : W) w *= c_;
+  return W;
+}
+
 void SlipCorrection::add(const Points& X, const Points& F, Points& U) const {
   if (U.size() != X.size()) throw std::invalid_argument("SlipCorrection: U must have one entry per node");
-  const Points fs = smoothed_tangential_load(X, F);
-  for (std::size_t i = 0; i < X.size(); ++i) U[i] += c_ * fs[i];
+  const Points W = velocity(X, F);
+  for (std::size_t i = 0; i < X.size(); ++i) U[i] += W[i];
 }
 
 }  // namespace caps::ft

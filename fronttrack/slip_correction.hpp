@@ -1,6 +1,7 @@
 #pragma once
-// The tangential slip of the regularised membrane, and its correction (an experiment, used by
-// ft_held_front --slip-correction; FrontSolver does not call it).
+// The tangential slip of the regularised membrane, and its correction (an experiment:
+// FrontSolver::set_slip_correction, used by ft_held_front --slip-correction; not a case-file
+// option, so ftcapsule does not use it).
 //
 // Spreading a membrane's load through δ_h and reading the velocity back through δ_h (spread_interp.hpp)
 // moves the membrane with the kernel average of the velocity of its own smeared load. For a
@@ -42,6 +43,9 @@ class SlipCorrection {
   // on the fluid; node_normals and node_areas of mesh/geometry.hpp),
   // averaged with the Gaussian of width Δ and projected on the tangent plane again.
   Points smoothed_tangential_load(const Points& X, const Points& F) const;
+  // c ⟨f_t⟩_Δ at X, the velocity the correction adds to the nodes; tangent to the node normals,
+  // so its volume rate Σ_n W_n·∂V/∂X_n is zero (∂V/∂X_n is along node_normals).
+  Points velocity(const Points& X, const Points& F) const;
   // U += c ⟨f_t⟩_Δ at X.
   void add(const Points& X, const Points& F, Points& U) const;
 

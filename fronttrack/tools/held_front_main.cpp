@@ -13,10 +13,12 @@
 //                        the fluid, which the hold removes from the front)
 // Times must be positive and increasing. Exit 2 for bad arguments or a bad case file, 1 for a
 // failure during the run. A diagnostic tool: no diagnostics.h5, no checkpoint, no steadiness test.
-//   --slip-correction  an experiment, not the solver's method: after every step each node moves
-//     by Δt c ⟨f_t⟩_Δ (slip_correction.hpp: the slip of the regularised membrane against its own
-//     tangential load, added back; operator-split, first order in time). F is taken at the
-//     step's end positions.
+//   --slip-correction  an experiment, not ftcapsule's method: the nodes move with the
+//     interpolated velocity plus c ⟨f_t⟩_Δ (slip_correction.hpp: the slip of the regularised
+//     membrane against its own tangential load, added back), inside the midpoint step at
+//     X^{n+½} with the load the step spreads (FrontSolver::set_slip_correction; second order in
+//     time, and its stability limit enters the automatic step). The _u files stay the fluid's
+//     interpolated velocity.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -66,14 +68,11 @@ std::string time_tag(double T) {
 int run(const Case& c, const std::string& prefix, const std::vector<double>& times, bool slip) {
   ft::FrontSolver s(c);
   s.hold_height(true);
-  std::unique_ptr<ft::SlipCorrection> corr;
   if (slip) {
-    const ft::Grid& g = s.flow().grid();
-    corr = std::make_unique<ft::SlipCorrection>(SurfaceMesh(s.X, s.mesh().tri), g.dx(),
-                                                s.flow().properties().mu, ft::kernel_of(c.fronttrack.kernel));
-    std::printf("slip correction: c = %.5g a (%.4f Δ)\n", corr->coefficient(), corr->coefficient() / g.dx());
+    s.set_slip_correction(true);
+    const double cs = s.slip_correction()->coefficient(), dx = s.flow().grid().dx();
+    std::printf("slip correction: c = %.5g a (%.4f Δ)\n", cs, cs / dx);
   }
-  Points Fc, dX;
   {
     FILE* f = std::fopen((prefix + "_tri.txt").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + prefix + "_tri.txt");
@@ -94,12 +93,6 @@ int run(const Case& c, const std::string& prefix, const std::vector<double>& tim
     while (s.t < T - 1e-9 * T) {
       const double dt = std::min(s.automatic_dt(), T - s.t);
       s.step(dt);
-      if (corr) {
-        s.particle().force().forces(s.X, Fc);  // the load only: no interpolation needed
-        dX.assign(s.X.size(), Vec3::Zero());
-        corr->add(s.X, Fc, dX);
-        for (std::size_t n = 0; n < s.X.size(); ++n) s.X[n] += dt * dX[n];
-      }
     }
     const std::string name = prefix + "_t" + time_tag(T) + ".txt";
     write_points(name, s.X);
@@ -146,11 +139,8 @@ int main(int argc, char** argv) {
     }
     if (times.empty()) throw std::invalid_argument("no output time given");
     c = load_case(argv[1], sets);
-    const auto& d = c.fronttrack.domain;
-    const auto& n = c.fronttrack.cells;
-    const double dx = d[0] / n[0], dy = d[1] / n[1], dz = d[2] / n[2];
-    if (slip && (std::abs(dx - dy) > 1e-12 * dx || std::abs(dx - dz) > 1e-12 * dx))
-      throw std::invalid_argument("--slip-correction needs cubic cells (fronttrack.domain / cells)");
+    if (const std::string why = slip ? ft::slip_correction_refusal(c) : ""; !why.empty())
+      throw std::invalid_argument("--slip-correction: " + why);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ft_held_front: %s\n", e.what());
     return 2;

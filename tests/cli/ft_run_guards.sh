@@ -171,6 +171,9 @@ else
   bad "ft_held_front velocity or diagnostics files"
 fi
 expect 2 "needs cubic cells" "$tmp/case.toml" "$tmp/hx" 0.05 --slip-correction --set "fronttrack.cells=[16, 16, 16]"
+expect 2 "not drops" "$tmp/case.toml" "$tmp/hx" 0.05 --slip-correction --set 'particle.type="drop"'
+expect 2 "retraction = 0" "$tmp/case.toml" "$tmp/hx" 0.05 --slip-correction --set fronttrack.retraction=0.5
+[ ! -e "$tmp/hx_tri.txt" ] || bad "a refused ft_held_front wrote output"
 expect 0 "" "$tmp/case.toml" "$tmp/hs" 0.02 0.05 --slip-correction
 if [ -s "$tmp/hs_t0.05.txt" ] && ! cmp -s "$tmp/hs_t0.05.txt" "$tmp/h_t0.05.txt"; then
   ok "ft_held_front --slip-correction moves the front"

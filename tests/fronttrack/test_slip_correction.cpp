@@ -6,7 +6,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include "fft_solver.hpp"
+#include "front_solver.hpp"
+#include "io/case_file.hpp"
+#include "laws/law.hpp"
+#include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
 #include "slip_correction.hpp"
 #include "spread_interp.hpp"
@@ -103,4 +109,75 @@ TEST(SlipCorrection, RefusesBadArguments) {
   const SlipCorrection s(m, 0.1, 1.0, Kernel::Peskin4);
   Points F(m.x.size() - 1, Vec3::Zero()), U(m.x.size(), Vec3::Zero());
   EXPECT_THROW(s.add(m.x, F, U), std::invalid_argument);
+}
+
+TEST(SlipCorrection, VelocityHasNoVolumeRate) {
+  // On a deformed mesh with an arbitrary load, Σ_n W_n·∂V/∂X_n = 0 (∂V/∂X_n is the node's summed
+  // area vector, along node_normals): the correction moves the membrane along itself. Without
+  // the final projection on the tangent plane the rate is of the order of Σ |W||∂V/∂X| (fails).
+  const SurfaceMesh m = icosphere(3);
+  Points X = m.x, F(m.x.size());
+  for (std::size_t n = 0; n < X.size(); ++n) {
+    X[n] = Vec3(1.3 * X[n].x(), 0.8 * X[n].y(), X[n].z()) + 0.01 * Vec3(std::sin(7.0 * n), 0, 0);
+    F[n] = Vec3(std::cos(3.0 * n), std::sin(5.0 * n), 0.5) * 1e-3;
+  }
+  const SlipCorrection s(m, 0.15, 1.0, Kernel::Peskin4);
+  const Points W = s.velocity(X, F), dV = node_area_vectors(m, X);
+  double rate = 0.0, scale = 0.0;
+  for (std::size_t n = 0; n < X.size(); ++n) rate += W[n].dot(dV[n]), scale += W[n].norm() * dV[n].norm();
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(std::abs(rate), 1e-12 * scale);
+}
+
+namespace {
+
+const char* kHeldCapsule = R"(
+[particle]
+capillary = 0.3
+mesh_level = 2
+h0 = 2.5
+[fronttrack]
+domain = [8.0, 5.0, 4.0]
+cells = [32, 20, 16]
+)";
+
+}  // namespace
+
+TEST(FrontSlipCorrection, OneAndTwoThreadsGiveTheSameFront) {
+  // The correction's smoothing is parallel over nodes, each summing its own neighbours in a
+  // fixed order: the held front after 20 steps is the same bits with 1 and 2 threads, and it
+  // differs from the uncorrected one.
+  const Case c = parse_case(kHeldCapsule, "test");
+  const int saved = omp_get_max_threads();
+  Points X[3];
+  for (int run = 0; run < 3; ++run) {
+    omp_set_num_threads(run == 1 ? 2 : 1);
+    ft::FrontSolver s(c);
+    s.hold_height(true);
+    s.set_slip_correction(run < 2);
+    const double dt = s.automatic_dt();
+    for (int n = 0; n < 20; ++n) s.step(dt);
+    X[run] = s.X;
+  }
+  omp_set_num_threads(saved);
+  EXPECT_EQ(X[0], X[1]);
+  EXPECT_NE(X[0], X[2]);
+}
+
+TEST(FrontSlipCorrection, StabilityLimitFollowsTheLongitudinalModulus) {
+  // dt ≤ e σ²/(c M), M = K_s + G_s (front_solver.hpp), enters the membrane limit: NH (M = 4G_s)
+  // with peskin4 is just below the coupling limit 2 εΔ (1.78 εΔ), Skalak C = 10 (M = 22 G_s)
+  // far below it. A limit that ignored K_s, or the law, fails.
+  for (const char* law : {"neo-hookean", "skalak"}) {
+    Case c = parse_case(kHeldCapsule, "test");
+    c.particle.law = law;
+    ft::FrontSolver s(c);
+    const double plain = s.membrane_dt_limit();
+    s.set_slip_correction(true);
+    const double d = s.flow().grid().dx(), G = s.particle().modulus();
+    const double M = (1.0 + area_modulus_ratio(law, c.particle.law_parameters)) * G;
+    const double expected = std::exp(1.0) * d * d / (sheet_slip(Kernel::Peskin4, d, 1.0) * M);
+    EXPECT_NEAR(s.membrane_dt_limit(), std::min(plain, expected), 1e-12 * expected) << law;
+    EXPECT_LT(s.membrane_dt_limit(), plain) << law;
+  }
 }

@@ -32,6 +32,9 @@ TEST(VolumeConservation, BoundaryElementsUnboundedShearToTen) {
 }
 
 TEST(VolumeConservation, FrontTrackingToFive) {
+  // Also with the slip correction (front_solver.hpp), whose velocity is tangent to the node
+  // normals and so has no volume rate of its own: the same bound.
+  for (bool slip : {false, true}) {
   const Case c = parse_case(R"(
 [particle]
 capillary = 0.3
@@ -42,12 +45,15 @@ domain = [8.0, 6.0, 4.0]
 cells = [32, 24, 16]
 )", "vol");
   ft::FrontSolver s(c);
+  s.set_slip_correction(slip);
   const double V0 = volume(s.X, s.mesh().tri);
   double worst = 0.0;
   while (s.t < 5.0 - 1e-12) {
     s.step(std::min(s.automatic_dt(), 5.0 - s.t));
     worst = std::max(worst, std::abs(volume(s.X, s.mesh().tri) / V0 - 1.0));
   }
-  std::printf("FT, 162 nodes, Δ = a/4, t = %.2f: max |V/V0 - 1| = %.2e\n", s.t, worst);
-  EXPECT_LT(worst, 1e-4);
+  std::printf("FT, 162 nodes, Δ = a/4, slip correction %d, t = %.2f: max |V/V0 - 1| = %.2e\n",
+              slip, s.t, worst);
+  EXPECT_LT(worst, 1e-4) << "slip correction " << slip;
+  }
 }
