@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 // The state of a run as one table of (name, member): arrays become datasets, scalars root
 // attributes (stored as doubles). write_checkpoint and read_checkpoint both walk it, so a new
-// state member is added here only. The names and layout are those of the first checkpoints.
+// state member is added here only. A checkpoint that lacks a member (written by an earlier
+// build) is refused when read.
 template <class S, class D, class F>
 void visit_state(S& s, D& next_sample, D& next_snapshot, F&& f) {
   auto& fl = s.flow();
@@ -37,7 +38,7 @@ void visit_state(S& s, D& next_sample, D& next_snapshot, F&& f) {
   }
   f("X", s.X);
   if (s.viscosity()) f("X_mu", s.viscosity_front());  // λ ≠ 1: the front of μⁿ (front_solver.hpp)
-  f("U_pred", s.predictor_velocity());  // I[uⁿ](X^{n−½}), the next step's predictor (front_solver.hpp)
+  f("U_pred", s.predictor_velocity());  // I[uⁿ](X^{n−½}), the next step's predictor velocity
   f("have_predictor", s.predictor_valid());
   f("t", s.t);
   f("steps", s.steps);

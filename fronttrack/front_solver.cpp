@@ -88,7 +88,6 @@ void FrontSolver::set_slip_correction(bool on) {
   const double M = (1.0 + area_modulus_ratio(case_.particle.law, case_.particle.law_parameters)) *
                    particle_.modulus();
   slip_dt_limit_ = kSlipStability * g.dx() * g.dx() / (slip_->coefficient() * M);
-  have_predictor_ = false;  // the next predictor carries the correction
 }
 
 void FrontSolver::update_viscosity(const Points& Xs, Viscosity& mu) {
@@ -124,19 +123,20 @@ void FrontSolver::step(double dt) {
   // step left; otherwise (the first step, X set from outside) I[uⁿ](Xⁿ).
   const bool continued = have_predictor_ && X == X_after_;
   if (!continued) {
-    {
-      Stopwatch sw(tm.spread_interp);
-      stencils_.assign(g, interp_retracted_ ? at_transfer(X) : X, kernel_);
-      interpolate(stencils_, flow_.u, U_pred_, U);
-    }
-    if (slip_) {
-      Stopwatch sw(tm.membrane);
-      particle_.force().forces(X, F);
-      const Points W0 = slip_->velocity(X, F);
-      for (std::size_t n = 0; n < X.size(); ++n) U_pred_[n] += W0[n];
-    }
+    Stopwatch sw(tm.spread_interp);
+    stencils_.assign(g, interp_retracted_ ? at_transfer(X) : X, kernel_);
+    interpolate(stencils_, flow_.u, U_pred_, U);
   }
-  const Points& U0 = U_pred_;
+  Points U0_slip;  // the predictor with the slip correction: Uᵖ + W(Xⁿ)
+  if (slip_) {
+    // W at Xⁿ of the load at Xⁿ, not the last step's W: the slip part is then the plain
+    // midpoint rule, stable for rate·dt ≤ 2 (kSlipStability); a lagged W would halve that.
+    Stopwatch sw(tm.membrane);
+    particle_.force().forces(X, F);
+    U0_slip = slip_->velocity(X, F);
+    for (std::size_t n = 0; n < X.size(); ++n) U0_slip[n] += U_pred_[n];
+  }
+  const Points& U0 = slip_ ? U0_slip : U_pred_;
   for (std::size_t n = 0; n < X.size(); ++n) Xh[n] = X[n] + 0.5 * dt * U0[n];
   {
     Stopwatch sw(tm.membrane);
@@ -180,9 +180,10 @@ void FrontSolver::step(double dt) {
   Stopwatch sw(tm.front);
   for (std::size_t n = 0; n < X.size(); ++n) Uh[n] = 0.5 * (Uh[n] + U1[n]);
   if (slip_)
-    for (std::size_t n = 0; n < X.size(); ++n) Uh[n] += Ws[n], U1[n] += Ws[n];
-  U_pred_.swap(U1);  // I[uⁿ⁺¹](X^{n+½}): the next step's predictor velocity
-  // Held mode: the centroid velocity of the fluid velocity at the midpoint front.
+    for (std::size_t n = 0; n < X.size(); ++n) Uh[n] += Ws[n];
+  U_pred_.swap(U1);  // I[uⁿ⁺¹](X^{n+½}): the next step's predictor velocity (the fluid's)
+  // Held mode: the centroid velocity of the node velocity at the midpoint front (the fluid's,
+  // plus the slip correction's when it is on).
   const double vy_hold = hold_height_ ? centroid_velocity(Xh, mesh().tri, Uh).y() : 0.0;
   {
     Points W;  // drop mesh relaxation, volume conservation

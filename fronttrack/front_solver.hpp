@@ -66,7 +66,8 @@ class FrontSolver {
   void hold_height(bool on) { hold_height_ = on; }
   // The membrane's tangential slip correction (slip_correction.hpp, (S1)): the nodes move with
   // ½(I[uⁿ] + I[uⁿ⁺¹])(X^{n+½}) + c⟨f_t⟩_Δ, the load F the step spreads at X^{n+½}, and the
-  // predictor velocity carries the same term (second order in time). An experiment for
+  // predictor velocity adds the same term at Xⁿ (a second force evaluation a step; second
+  // order in time, and the slip part is the plain midpoint rule). An experiment for
   // ft_held_front --slip-correction, not a case-file option. Throws std::invalid_argument with
   // slip_correction_refusal's reason. sample_state's U stays the fluid's interpolated velocity.
   void set_slip_correction(bool on);
@@ -86,8 +87,8 @@ class FrontSolver {
   // λ ≠ 1: X̃ⁿ, the front whose indicator gave the viscosity(); the checkpoint's state.
   Points& viscosity_front() { return X_mu_; }
   const Points& viscosity_front() const { return X_mu_; }
-  // The predictor velocity Uᵖ of the next step (header) and whether it is set (false before
-  // the first step); the checkpoint's state.
+  // The predictor velocity Uᵖ of the next step (header; the fluid's, without the slip
+  // correction) and whether it is set (false before the first step); the checkpoint's state.
   Points& predictor_velocity() { return U_pred_; }
   const Points& predictor_velocity() const { return U_pred_; }
   bool& predictor_valid() { return have_predictor_; }
@@ -136,7 +137,8 @@ inline constexpr double kMembraneStability = 2.0;
 // Limit of the explicit slip correction, dt ≤ kSlipStability σ²/(c M): a tangential mode of
 // wavenumber k relaxes under c⟨f_t⟩_Δ at the rate c M k² exp(−k²σ²/2) (M = K_s + G_s, the
 // membrane's small-strain longitudinal modulus; the Gaussian of width σ = Δ), largest at
-// k² = 2/σ², 2c M/(e σ²); the midpoint step is stable for rate·dt ≤ 2. For NH with peskin4
+// k² = 2/σ², 2c M/(e σ²); the midpoint step, whose predictor takes the term at Xⁿ, is stable for
+// rate·dt ≤ 2 (with the last step's term in the predictor it would be rate·dt < 1). For NH with peskin4
 // (c = 0.381 Δ/μ, M = 4G_s) it is 1.78 εΔ/(γ̇a), a little below kMembraneStability's 2 εΔ;
 // for Skalak C = 10 (M = 22 G_s) 0.32 εΔ/(γ̇a).
 inline constexpr double kSlipStability = 2.718281828459045;

@@ -92,17 +92,19 @@ TEST(PredictorRhs, IsTheCompositionOfTheOperators) {
 }
 
 TEST(PredictorRhs, EveryTermCounts) {
-  // Each input changes the result: a version that dropped r, Nⁿ⁻¹, f, p or the base flow fails.
+  // Each input changes the result: a version that dropped r, Nⁿ⁻¹ (also on the wall faces of
+  // v, which are zeroed after being read), f, p or the base flow fails.
   const Inputs in;
   const PredictorTerms t{60.0, 0.3, 0.7, 4.0, false};
   Velocity N(in.g), R(in.g);
   AdvectionWork work(in.g);
   rhs_of(in, t, work, N, R);
-  for (int c = 0; c < 5; ++c) {
+  for (int c = 0; c < 6; ++c) {
     Inputs other;
     PredictorTerms t2 = t;
     if (c == 0) t2.r = 0.5;
     if (c == 1) other.Np.w.data[7] += 1.0;
+    if (c == 5) other.Np.v.data[3] += 1.0;  // Nⁿ⁻¹ on the bottom wall face, read before Nⁿ = 0 there
     if (c == 2) other.f.v.data[other.g.plane() + 5] += 1.0;  // an interior y-face
     if (c == 3) other.p.data[3] += 1.0;
     if (c == 4) t2.U_top = 0.0;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include <omp.h>
 
@@ -165,19 +166,21 @@ TEST(FrontSlipCorrection, OneAndTwoThreadsGiveTheSameFront) {
 }
 
 TEST(FrontSlipCorrection, StabilityLimitFollowsTheLongitudinalModulus) {
-  // dt ≤ e σ²/(c M), M = K_s + G_s (front_solver.hpp), enters the membrane limit: NH (M = 4G_s)
-  // with peskin4 is just below the coupling limit 2 εΔ (1.78 εΔ), Skalak C = 10 (M = 22 G_s)
-  // far below it. A limit that ignored K_s, or the law, fails.
-  for (const char* law : {"neo-hookean", "skalak"}) {
+  // dt ≤ e σ²/(c M), M = K_s + G_s (front_solver.hpp), enters the membrane limit. The expected
+  // values are written from the laws' small-strain moduli, not from area_modulus_ratio: NH,
+  // M = 4G_s, with peskin4 (c = 0.381 Δ/μ) is 1.78 εΔ, just below the coupling limit;
+  // Skalak C = 10, M = 22 G_s, is 0.32 εΔ. A limit that ignored K_s, or the law's C, fails.
+  const double e = std::exp(1.0), cbar = 0.5 * sheet_slip_mean(Kernel::Peskin4);
+  for (auto [law, C, M_over_G] : {std::tuple{"neo-hookean", 1.0, 4.0}, std::tuple{"skalak", 10.0, 22.0}}) {
     Case c = parse_case(kHeldCapsule, "test");
     c.particle.law = law;
+    c.particle.law_parameters["C"] = C;
     ft::FrontSolver s(c);
     const double plain = s.membrane_dt_limit();
     s.set_slip_correction(true);
     const double d = s.flow().grid().dx(), G = s.particle().modulus();
-    const double M = (1.0 + area_modulus_ratio(law, c.particle.law_parameters)) * G;
-    const double expected = std::exp(1.0) * d * d / (sheet_slip(Kernel::Peskin4, d, 1.0) * M);
-    EXPECT_NEAR(s.membrane_dt_limit(), std::min(plain, expected), 1e-12 * expected) << law;
+    const double expected = e * d * d / (cbar * d * M_over_G * G);  // μ = 1
+    EXPECT_NEAR(s.membrane_dt_limit(), std::min(plain, expected), 1e-9 * expected) << law;
     EXPECT_LT(s.membrane_dt_limit(), plain) << law;
   }
 }

@@ -32,8 +32,10 @@ TEST(VolumeConservation, BoundaryElementsUnboundedShearToTen) {
 }
 
 TEST(VolumeConservation, FrontTrackingToFive) {
-  // Also with the slip correction (front_solver.hpp), whose velocity is tangent to the node
-  // normals and so has no volume rate of its own: the same bound.
+  // Also with the slip correction (front_solver.hpp): the same bound. (node_velocity's
+  // conserve_volume removes any volume rate, so this checks that the corrected step stays inside
+  // the time-integration error; that the correction has no volume rate of its own is
+  // SlipCorrection.VelocityHasNoVolumeRate.)
   for (bool slip : {false, true}) {
   const Case c = parse_case(R"(
 [particle]
